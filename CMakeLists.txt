@@ -1,0 +1,52 @@
+# rangefinder: the top-level build of the stereo rangefinder appliance, its tools and its tests.
+cmake_minimum_required(VERSION 3.25)
+project(rangefinder VERSION 0.1.0 DESCRIPTION "Handheld stereo rangefinder" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(RANGEFINDER_WERROR "Treat compiler warnings as errors" ON)
+option(RANGEFINDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BUILD_TESTING "Build the tests" ON)
+
+include(GNUInstallDirs)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
+                    -Wunused -Woverloaded-virtual -Wformat=2
+                    -Wimplicit-fallthrough)
+if(RANGEFINDER_WERROR)
+    add_compile_options(-Werror)
+endif()
+if(RANGEFINDER_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Only the OpenCV modules the code uses are linked.
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(spdlog 1.10 REQUIRED)
+
+# Each folder is one library (or program) with its own CMakeLists.txt; a folder that does
+# not exist yet is simply not built.
+set(RANGEFINDER_FOLDERS
+    app/log app/vision app/ranging app/config app/history app/appliance
+    ui drivers/sys drivers/camera drivers/gpio drivers/lcd
+    app/cli app/daemon systemd enclosure_cad)
+foreach(folder IN LISTS RANGEFINDER_FOLDERS)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+        add_subdirectory(${folder})
+    endif()
+endforeach()
+
+if(BUILD_TESTING)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,23 @@
+// The subcommands of `rangefinder`, each registering its options and its action.
+#pragma once
+
+#include <CLI/App.hpp>
+
+#include <functional>
+#include <ostream>
+
+namespace rangefinder::cli {
+
+struct Streams {
+    std::ostream& out;
+    std::ostream& err;
+};
+
+// What a subcommand does once its options are parsed; returns the exit code.
+using Action = std::function<int(Streams)>;
+
+// Each adds its subcommand to `app` and sets `action` when that subcommand is chosen.
+void addSolveCommand(CLI::App& app, Action& action);
+void addMeasureCommand(CLI::App& app, Action& action);
+
+} // namespace rangefinder::cli

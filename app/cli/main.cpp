@@ -1,0 +1,6 @@
+// The `rangefinder` program: hands argv and the standard streams to the command library.
+#include "app/cli/cli.h"
+
+#include <iostream>
+
+int main(int argc, char** argv) { return rangefinder::cli::run(argc, argv, std::cout, std::cerr); }

@@ -1,0 +1,39 @@
+// The thesis' model: the virtual centre camera's area, solved on a calibrated cubic.
+#pragma once
+
+#include "app/ranging/model.h"
+#include "app/ranging/polynomial.h"
+
+#include <string>
+
+namespace rangefinder::ranging {
+
+// Eq. 3.2 of the thesis: area = -0.94447 x^3 + 134.5 x^2 - 6670.88 x + 120700 (x in cm).
+inline constexpr Cubic kThesisCubic{{120700, -6670.88, 134.5, -0.94447}};
+
+class AreaCubicModel final : public DistanceModel {
+public:
+    explicit AreaCubicModel(Cubic cubic = kThesisCubic, Span span = {},
+                            std::string_view name = "thesis_cubic");
+
+    std::string_view name() const override { return name_; }
+    Span span() const override { return span_; }
+
+    // The virtual centre camera: the mean of the two areas, then distanceForArea.
+    std::optional<double> distanceCm(const vision::Blob& left,
+                                     const vision::Blob& right) const override;
+
+    // The root of cubic(x) == area; when the cubic has several real roots (a fitted one
+    // may), the one inside the span, else the one nearest to it. nullopt for an area that
+    // is not finite and positive.
+    std::optional<double> distanceForArea(double area) const;
+
+    const Cubic& cubic() const { return cubic_; }
+
+private:
+    Cubic cubic_;
+    Span span_;
+    std::string name_;
+};
+
+} // namespace rangefinder::ranging

@@ -1,0 +1,41 @@
+// One stereo pair -> a pair reading; repeated pairs -> one reading with its spread.
+#pragma once
+
+#include "app/ranging/model.h"
+#include "app/ranging/statistics.h"
+#include "app/ranging/status.h"
+#include "app/vision/target.h"
+
+#include <optional>
+#include <span>
+
+namespace rangefinder::ranging {
+
+struct PairReading {
+    Status status = Status::NoTarget;
+    vision::Detection left, right;
+    double areaMean = 0;               // the virtual centre camera; 0 unless both measured
+    std::optional<double> distanceCm; // the model's root, also when out of range
+};
+
+// Both sides measured -> the model's distance, ok or out_of_range by its span; otherwise
+// the more informative of the two sides' failures.
+PairReading measurePair(const vision::Detection& left, const vision::Detection& right,
+                        const DistanceModel& model);
+
+struct Reading {
+    Status status = Status::NoTarget;
+    std::size_t pairs = 0;    // pairs looked at
+    std::size_t measured = 0; // pairs that gave a distance
+    Summary distance;         // over the measured pairs
+    Summary leftArea, rightArea;
+    std::optional<double> distanceCm; // distance.mean when measured > 0
+};
+
+// Combines repeated pairs of one aim. The reading is measured when at least `minMeasured`
+// pairs (default: half, at least one) gave a distance; its status is then ok or
+// out_of_range by the mean. Otherwise it is the commonest failure among the pairs.
+Reading combine(std::span<const PairReading> pairs, const DistanceModel& model,
+                std::optional<std::size_t> minMeasured = std::nullopt);
+
+} // namespace rangefinder::ranging

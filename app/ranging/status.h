@@ -1,0 +1,29 @@
+// The status word of a reading: the contract's vocabulary shared by the CLI, LCD and history.
+#pragma once
+
+#include "app/vision/target.h"
+
+#include <optional>
+#include <string_view>
+
+namespace rangefinder::ranging {
+
+enum class Status {
+    Ok,
+    NoTarget,
+    TargetCutOff,
+    NotRound,
+    OutOfRange,
+    CameraMissing,
+    BadInput,
+};
+
+std::string_view toString(Status status); // "ok", "no_target", "target_cut_off", ...
+std::optional<Status> statusFromString(std::string_view word);
+Status fromTarget(vision::TargetStatus status);
+
+// Of two failures, the one that tells the user more about what to do: a target that is
+// cut off is nearly measurable, a non-round one is there but wrong, no target is nothing.
+Status moreInformative(Status a, Status b);
+
+} // namespace rangefinder::ranging

@@ -1,0 +1,38 @@
+// Every threshold of the vision pipeline, with the thesis' values as defaults.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace rangefinder::vision {
+
+// Red in OpenCV's HSV (H 0..179, S and V 0..255) wraps around hue 0, so it is two bands:
+// [hueLowMin, hueLowMax] and [hueHighMin, hueHighMax].
+struct RedThreshold {
+    int hueLowMin = 0;
+    int hueLowMax = 10;
+    int hueHighMin = 160;
+    int hueHighMax = 179;
+    int satMin = 131;
+    int satMax = 255;
+    int valMin = 100;
+    int valMax = 235;
+};
+
+struct VisionSettings {
+    RedThreshold red;
+    int erodeIterations = 3; // the thesis' cv2.erode(..., iterations = 3)
+    int erodeKernelSize = 3; // a 3x3 rectangle, OpenCV's default kernel
+    double minAreaPx = 50;   // the thesis' minArea, applied to each component
+    // 4*pi*area / perimeter^2 of the blob (perimeter of its convex hull): 1 for a disc,
+    // 0.79 for a square, 0.6 for an equilateral triangle. Below this: "not round".
+    double minRoundness = 0.85;
+    // A blob whose bounding box comes within this many pixels of the image edge is cut off.
+    int borderMarginPx = 0;
+};
+
+// The first setting that is out of its range, as "key: reason"; nullopt when all are valid.
+// Keys are the config file's names (vision.hue_low_max, ...).
+std::optional<std::string> validate(const VisionSettings& settings);
+
+} // namespace rangefinder::vision

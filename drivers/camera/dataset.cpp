@@ -1,0 +1,200 @@
+// Manifest parsing and strict image loading for recorded-frame datasets.
+#include "drivers/camera/dataset.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+namespace rangefinder::drivers {
+namespace {
+
+std::string quote(const std::filesystem::path& p) { return p.string(); }
+
+bool startsWith(const std::vector<unsigned char>& bytes, std::initializer_list<int> magic) {
+    if (bytes.size() < magic.size())
+        return false;
+    return std::equal(magic.begin(), magic.end(), bytes.begin(),
+                      [](int m, unsigned char b) { return m == b; });
+}
+
+std::optional<double> parseNumber(const std::string& text) {
+    // from_chars accepts no leading spaces or '+'; manifests may have them.
+    auto b = text.find_first_not_of(" \t");
+    auto e = text.find_last_not_of(" \t\r");
+    if (b == std::string::npos)
+        return std::nullopt;
+    std::string_view s(text.data() + b, e - b + 1);
+    if (!s.empty() && s.front() == '+')
+        s.remove_prefix(1);
+    double value = 0;
+    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    if (ec != std::errc() || ptr != s.data() + s.size())
+        return std::nullopt;
+    return value;
+}
+
+std::string trim(const std::string& s) {
+    auto b = s.find_first_not_of(" \t\r");
+    if (b == std::string::npos)
+        return {};
+    auto e = s.find_last_not_of(" \t\r");
+    return s.substr(b, e - b + 1);
+}
+
+} // namespace
+
+std::optional<std::vector<std::string>> splitCsvLine(const std::string& line) {
+    std::vector<std::string> fields(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (quoted) {
+            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+                fields.back() += '"';
+                ++i;
+            } else if (c == '"') {
+                quoted = false;
+            } else {
+                fields.back() += c;
+            }
+        } else if (c == '"') {
+            quoted = true;
+        } else if (c == ',') {
+            fields.emplace_back();
+        } else if (c != '\r') {
+            fields.back() += c;
+        }
+    }
+    if (quoted)
+        return std::nullopt;
+    return fields;
+}
+
+tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir) {
+    Dataset ds;
+    ds.dir = dir;
+    ds.manifest = dir / "manifest.csv";
+    const std::string where = quote(ds.manifest);
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec))
+        return tl::unexpected(quote(dir) + ": not a dataset folder (no such directory)");
+    std::ifstream in(ds.manifest);
+    if (!in)
+        return tl::unexpected(where + ": cannot open: " + std::strerror(errno));
+
+    std::string line;
+    int lineNo = 0;
+    auto fail = [&](const std::string& what) {
+        return tl::unexpected(where + ":" + std::to_string(lineNo) + ": " + what);
+    };
+    if (!std::getline(in, line))
+        return tl::unexpected(where + ":1: empty manifest (no header line)");
+    ++lineNo;
+    if (line.size() >= 3 && line.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        line.erase(0, 3); // a byte-order mark from a spreadsheet
+    auto header = splitCsvLine(line);
+    if (!header)
+        return fail("unterminated quote in header");
+    for (auto& h : *header)
+        h = trim(h);
+    ds.columns = *header;
+    auto column = [&](const std::string& name) -> int {
+        auto it = std::find(ds.columns.begin(), ds.columns.end(), name);
+        return it == ds.columns.end() ? -1 : static_cast<int>(it - ds.columns.begin());
+    };
+    const int leftCol = column("left"), rightCol = column("right"), actualCol = column("actual_cm");
+    if (leftCol < 0)
+        return fail("missing column 'left' in header (need left,right[,actual_cm])");
+    if (rightCol < 0)
+        return fail("missing column 'right' in header (need left,right[,actual_cm])");
+
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (trim(line).empty())
+            continue;
+        auto fields = splitCsvLine(line);
+        if (!fields)
+            return fail("unterminated quote");
+        if (fields->size() != ds.columns.size())
+            return fail("expected " + std::to_string(ds.columns.size()) + " fields, found " +
+                        std::to_string(fields->size()));
+        DatasetRow row;
+        row.line = lineNo;
+        row.left = trim((*fields)[leftCol]);
+        row.right = trim((*fields)[rightCol]);
+        if (row.left.empty())
+            return fail("empty 'left' path");
+        if (row.right.empty())
+            return fail("empty 'right' path");
+        if (actualCol >= 0) {
+            const std::string cell = trim((*fields)[actualCol]);
+            if (!cell.empty()) {
+                auto value = parseNumber(cell);
+                if (!value)
+                    return fail("actual_cm '" + cell + "' is not a number");
+                if (!std::isfinite(*value) || *value <= 0)
+                    return fail("actual_cm '" + cell + "' must be a positive distance");
+                row.actualCm = *value;
+            }
+        }
+        for (std::size_t i = 0; i < ds.columns.size(); ++i)
+            if (static_cast<int>(i) != leftCol && static_cast<int>(i) != rightCol &&
+                static_cast<int>(i) != actualCol)
+                row.extra[ds.columns[i]] = (*fields)[i];
+        ds.rows.push_back(std::move(row));
+    }
+    if (in.bad())
+        return tl::unexpected(where + ": read error: " + std::strerror(errno));
+    return ds;
+}
+
+tl::expected<cv::Mat, std::string> loadImage(const std::filesystem::path& path) {
+    const std::string name = quote(path);
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        return tl::unexpected(name + ": cannot open: " + std::strerror(errno));
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                     std::istreambuf_iterator<char>());
+    if (in.bad())
+        return tl::unexpected(name + ": read error: " + std::strerror(errno));
+    if (bytes.empty())
+        return tl::unexpected(name + ": empty file (0 bytes)");
+
+    const bool png = startsWith(bytes, {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A});
+    const bool jpeg = startsWith(bytes, {0xFF, 0xD8, 0xFF});
+    if (!png && !jpeg)
+        return tl::unexpected(name + ": not a PNG or JPEG image");
+    if (png) {
+        static constexpr std::array<unsigned char, 8> iend{'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+        if (bytes.size() < 8 + 12 || !std::equal(iend.begin(), iend.end(), bytes.end() - 8))
+            return tl::unexpected(name + ": truncated PNG (no IEND chunk at the end)");
+    } else {
+        // Some encoders pad after the end-of-image marker; skip zero bytes.
+        auto end = bytes.end();
+        while (end != bytes.begin() && *(end - 1) == 0)
+            --end;
+        if (end - bytes.begin() < 4 || *(end - 2) != 0xFF || *(end - 1) != 0xD9)
+            return tl::unexpected(name + ": truncated JPEG (no end-of-image marker)");
+    }
+    cv::Mat image;
+    try {
+        image = cv::imdecode(bytes, cv::IMREAD_COLOR);
+    } catch (const cv::Exception& e) {
+        return tl::unexpected(name + ": cannot decode image: " + e.what());
+    }
+    if (image.empty())
+        return tl::unexpected(name + ": cannot decode image (corrupt data)");
+    if (image.cols == 0 || image.rows == 0)
+        return tl::unexpected(name + ": zero-size image");
+    return image;
+}
+
+} // namespace rangefinder::drivers

@@ -1,0 +1,48 @@
+// The recorded-frame dataset format (DESIGN.md): a folder with manifest.csv and its images.
+#pragma once
+
+#include <opencv2/core/mat.hpp>
+#include <tl/expected.hpp>
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rangefinder::drivers {
+
+struct DatasetRow {
+    int line = 0;      // line number in manifest.csv (the header is line 1)
+    std::string left;  // as written, relative to the dataset folder
+    std::string right;
+    std::optional<double> actualCm;           // empty cell or no column: unknown
+    std::map<std::string, std::string> extra; // any further columns, by header name
+};
+
+struct Dataset {
+    std::filesystem::path dir;
+    std::filesystem::path manifest; // dir / "manifest.csv"
+    std::vector<std::string> columns;
+    std::vector<DatasetRow> rows;
+
+    std::filesystem::path leftPath(const DatasetRow& row) const { return dir / row.left; }
+    std::filesystem::path rightPath(const DatasetRow& row) const { return dir / row.right; }
+};
+
+// Reads and checks the whole manifest: header with `left` and `right` (and optionally
+// `actual_cm`; more columns allowed), every row with as many fields as the header,
+// non-empty paths, a finite positive actual_cm or an empty cell. Fields may be quoted as in
+// RFC 4180. An error names the manifest and the line: "DIR/manifest.csv:7: ...".
+tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir);
+
+// Loads a PNG or JPEG as 8-bit BGR. Refuses, with a message that starts with the path, a
+// missing or unreadable file, an empty file, one that is not PNG or JPEG, a truncated one
+// (no IEND chunk / no end-of-image marker), one that does not decode, and a 0x0 image.
+tl::expected<cv::Mat, std::string> loadImage(const std::filesystem::path& path);
+
+// Splits one CSV line into fields (RFC 4180 quotes, "" inside quotes is a quote).
+// nullopt on an unterminated quote.
+std::optional<std::vector<std::string>> splitCsvLine(const std::string& line);
+
+} // namespace rangefinder::drivers

@@ -1,0 +1,38 @@
+// Button: the trigger as debounced press and release edges with their times.
+#pragma once
+
+#include <tl/expected.hpp>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace rangefinder::drivers {
+
+enum class Edge { Pressed, Released };
+
+struct ButtonEvent {
+    Edge edge = Edge::Pressed;
+    std::chrono::nanoseconds time; // CLOCK_MONOTONIC (the kernel's timestamp for GPIO)
+};
+
+// One source of trigger edges: the GPIO line, a key in the terminal, or the control socket.
+// What a press means (short, long, very long) is decided in ui/, from these edges.
+class Button {
+public:
+    virtual ~Button() = default;
+
+    virtual std::string name() const = 0;
+
+    // Requests the line (or opens the terminal / socket). The constructor touches nothing.
+    virtual tl::expected<void, std::string> open() = 0;
+
+    // A descriptor that becomes readable when edges may be pending, for the daemon's
+    // event loop; -1 when not open.
+    virtual int fd() const = 0;
+
+    // The debounced edges that have arrived, oldest first, without blocking.
+    virtual tl::expected<std::vector<ButtonEvent>, std::string> read() = 0;
+};
+
+} // namespace rangefinder::drivers
