@@ -1,0 +1,5 @@
+// exploded.scad: the assembly pulled apart along the directions it goes together.
+include <parameters.scad>
+use <assembly.scad>
+
+assembly(1);
