@@ -1,11 +1,11 @@
 // Builds the CLI11 parser of `rangefinder`, runs the chosen subcommand, maps errors to codes.
 #include "app/cli/cli.h"
 
-#include "app/cli/commands.h"
+#include <exception>
 
 #include <CLI/CLI.hpp>
 
-#include <exception>
+#include "app/cli/commands.h"
 
 namespace rangefinder::cli {
 
@@ -26,8 +26,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
         return app.exit(e, out, err);
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e, out, err);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e, out, err);
+    } catch (const CLI::CallForVersion&) {
+        out << "rangefinder " RANGEFINDER_VERSION "\n";
+        return kMeasured;
     } catch (const CLI::ParseError& e) {
         app.exit(e, out, err);
         return kBadInput;
@@ -35,7 +36,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     try {
         return action ? action(Streams{out, err}) : kBadInput;
     } catch (const std::exception& e) {
-        err << "rangefinder: " << e.what() << "\n";
+        err << "rangefinder: error: " << e.what() << "\n";
         return kBadInput;
     }
 }

@@ -1,10 +1,10 @@
 // The subcommands of `rangefinder`, each registering its options and its action.
 #pragma once
 
-#include <CLI/App.hpp>
-
 #include <functional>
 #include <ostream>
+
+#include <CLI/App.hpp>
 
 namespace rangefinder::cli {
 

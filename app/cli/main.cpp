@@ -1,6 +1,8 @@
 // The `rangefinder` program: hands argv and the standard streams to the command library.
-#include "app/cli/cli.h"
-
 #include <iostream>
 
-int main(int argc, char** argv) { return rangefinder::cli::run(argc, argv, std::cout, std::cerr); }
+#include "app/cli/cli.h"
+
+int main(int argc, char** argv) {
+    return rangefinder::cli::run(argc, argv, std::cout, std::cerr);
+}

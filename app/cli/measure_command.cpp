@@ -1,13 +1,13 @@
 // `rangefinder measure`: one stereo pair of images, or every pair of a dataset folder.
+#include <memory>
+#include <sstream>
+#include <vector>
+
 #include "app/cli/cli.h"
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
 #include "app/ranging/area_cubic_model.h"
 #include "drivers/camera/dataset.h"
-
-#include <memory>
-#include <sstream>
-#include <vector>
 
 namespace rangefinder::cli {
 namespace {
@@ -77,8 +77,8 @@ int measureDataset(const MeasureOptions& opt, Streams io, const ranging::Distanc
                    << ": " << images.error() << "\n";
             return kBadInput;
         }
-        rows.push_back({row.actualCm, measureImages(images->first, images->second, left,
-                                                    right, model)});
+        rows.push_back(
+            {row.actualCm, measureImages(images->first, images->second, left, right, model)});
     }
     bool allOk = true;
     for (const Row& r : rows)

@@ -1,13 +1,13 @@
 // JSON, text and table output of readings.
 #include "app/cli/output.h"
 
-#include "app/ranging/statistics.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <vector>
+
+#include "app/ranging/statistics.h"
 
 namespace rangefinder::cli {
 namespace {
@@ -60,7 +60,8 @@ std::string pairText(const ranging::PairReading& pair, std::optional<double> act
     std::string s = pair.distanceCm ? fixed(*pair.distanceCm, 2) + " cm" : std::string("-");
     s += "  " + std::string(toString(pair.status));
     auto side = [](const vision::Detection& d) {
-        return d.blob ? fixed(d.blob->area, 0) + " px" : std::string(toString(ranging::fromTarget(d.status)));
+        return d.blob ? fixed(d.blob->area, 0) + " px"
+                      : std::string(toString(ranging::fromTarget(d.status)));
     };
     s += "  (left " + side(pair.left) + ", right " + side(pair.right) + ")";
     if (actualCm && pair.distanceCm)
@@ -78,8 +79,8 @@ void writeTable(std::ostream& out, std::span<const Row> rows, const ranging::Dis
 
     char line[256];
     std::snprintf(line, sizeof line, "%10s %11s %11s %11s %12s %9s %10s %7s  %s\n", "Actual(cm)",
-                  "Left area", "Right area", "Mean area", "Distance(cm)", "Error(%)",
-                  "s/sqrt(n)", "n", "status");
+                  "Left area", "Right area", "Mean area", "Distance(cm)", "Error(%)", "s/sqrt(n)",
+                  "n", "status");
     out << line;
 
     auto writeGroup = [&](std::optional<double> actual, const std::vector<const Row*>& group) {
@@ -128,8 +129,8 @@ void writeTable(std::ostream& out, std::span<const Row> rows, const ranging::Dis
         const std::string status =
             model.span().contains(*distance) ? std::string("ok") : std::string("out_of_range");
         std::snprintf(line, sizeof line, "%10s %11.1f %11.1f %11.1f %12.2f %9s %10.3f %7s  %s\n",
-                      actualText.c_str(), meanLeft.area, meanRight.area, meanArea, *distance, error.c_str(),
-                      ranging::summarize(distances).standardError, count.c_str(),
+                      actualText.c_str(), meanLeft.area, meanRight.area, meanArea, *distance,
+                      error.c_str(), ranging::summarize(distances).standardError, count.c_str(),
                       status.c_str());
         out << line;
     };

@@ -1,14 +1,14 @@
 // How readings are written: JSON objects of the contract, text lines, the thesis' table.
 #pragma once
 
-#include "app/ranging/reading.h"
-
-#include <nlohmann/json.hpp>
-
 #include <optional>
 #include <ostream>
 #include <span>
 #include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/ranging/reading.h"
 
 namespace rangefinder::cli {
 

@@ -1,12 +1,12 @@
 // `rangefinder solve --area A`: the distance the model gives for one virtual-camera area.
+#include <charconv>
+#include <cmath>
+#include <memory>
+
 #include "app/cli/cli.h"
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
 #include "app/ranging/area_cubic_model.h"
-
-#include <charconv>
-#include <cmath>
-#include <memory>
 
 namespace rangefinder::cli {
 namespace {

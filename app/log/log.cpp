@@ -1,12 +1,12 @@
 // Category loggers over spdlog: one shared sink, per-category levels, stderr or journald.
 #include "app/log/log.h"
 
+#include <mutex>
+
 #include <spdlog/cfg/helpers.h>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/sinks/systemd_sink.h>
 #include <spdlog/spdlog.h>
-
-#include <mutex>
 
 namespace rangefinder::log {
 namespace {
@@ -69,9 +69,8 @@ bool configure(Sink sink, std::string_view levels) {
         return false;
     std::lock_guard lock(gMutex);
     gSink = makeSink(sink);
-    spdlog::apply_all([](const std::shared_ptr<spdlog::logger>& logger) {
-        logger->sinks().assign(1, gSink);
-    });
+    spdlog::apply_all(
+        [](const std::shared_ptr<spdlog::logger>& logger) { logger->sinks().assign(1, gSink); });
     if (!levels.empty())
         spdlog::cfg::helpers::load_levels(std::string(levels));
     return true;

@@ -1,11 +1,11 @@
 // Category loggers ("Camera", "Button", "Lcd", "Ranging", ...) shared by every part of rangefinder.
 #pragma once
 
-#include <spdlog/logger.h>
-
 #include <memory>
 #include <string>
 #include <string_view>
+
+#include <spdlog/logger.h>
 
 namespace rangefinder::log {
 

@@ -20,8 +20,8 @@ std::optional<double> AreaCubicModel::distanceForArea(double area) const {
     std::optional<double> best;
     double bestGap = 0;
     for (const double x : roots) {
-        const double gap = span_.contains(x) ? 0 : std::min(std::abs(x - span_.minCm),
-                                                            std::abs(x - span_.maxCm));
+        const double gap =
+            span_.contains(x) ? 0 : std::min(std::abs(x - span_.minCm), std::abs(x - span_.maxCm));
         if (!best || gap < bestGap) {
             best = x;
             bestGap = gap;

@@ -1,10 +1,10 @@
 // The thesis' model: the virtual centre camera's area, solved on a calibrated cubic.
 #pragma once
 
+#include <string>
+
 #include "app/ranging/model.h"
 #include "app/ranging/polynomial.h"
-
-#include <string>
 
 namespace rangefinder::ranging {
 

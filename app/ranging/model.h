@@ -1,10 +1,10 @@
 // The interface every distance model implements: one stereo pair's blobs -> a distance.
 #pragma once
 
-#include "app/vision/target.h"
-
 #include <optional>
 #include <string_view>
+
+#include "app/vision/target.h"
 
 namespace rangefinder::ranging {
 

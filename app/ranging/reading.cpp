@@ -50,8 +50,8 @@ Reading combine(std::span<const PairReading> pairs, const DistanceModel& model,
         reading.leftArea = summarize(leftAreas);
         reading.rightArea = summarize(rightAreas);
         reading.distanceCm = reading.distance.mean;
-        reading.status = model.span().contains(reading.distance.mean) ? Status::Ok
-                                                                       : Status::OutOfRange;
+        reading.status =
+            model.span().contains(reading.distance.mean) ? Status::Ok : Status::OutOfRange;
         return reading;
     }
     std::size_t best = 0;

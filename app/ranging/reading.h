@@ -1,20 +1,20 @@
 // One stereo pair -> a pair reading; repeated pairs -> one reading with its spread.
 #pragma once
 
+#include <optional>
+#include <span>
+
 #include "app/ranging/model.h"
 #include "app/ranging/statistics.h"
 #include "app/ranging/status.h"
 #include "app/vision/target.h"
-
-#include <optional>
-#include <span>
 
 namespace rangefinder::ranging {
 
 struct PairReading {
     Status status = Status::NoTarget;
     vision::Detection left, right;
-    double areaMean = 0;               // the virtual centre camera; 0 unless both measured
+    double areaMean = 0;              // the virtual centre camera; 0 unless both measured
     std::optional<double> distanceCm; // the model's root, also when out of range
 };
 

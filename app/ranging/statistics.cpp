@@ -22,6 +22,8 @@ Summary summarize(std::span<const double> values) {
     return s;
 }
 
-double errorPercent(double measured, double actual) { return (measured - actual) / actual * 100; }
+double errorPercent(double measured, double actual) {
+    return (measured - actual) / actual * 100;
+}
 
 } // namespace rangefinder::ranging

@@ -67,6 +67,8 @@ Status fromTarget(vision::TargetStatus status) {
     return Status::BadInput;
 }
 
-Status moreInformative(Status a, Status b) { return rank(b) > rank(a) ? b : a; }
+Status moreInformative(Status a, Status b) {
+    return rank(b) > rank(a) ? b : a;
+}
 
 } // namespace rangefinder::ranging

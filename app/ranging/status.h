@@ -1,10 +1,10 @@
 // The status word of a reading: the contract's vocabulary shared by the CLI, LCD and history.
 #pragma once
 
-#include "app/vision/target.h"
-
 #include <optional>
 #include <string_view>
+
+#include "app/vision/target.h"
 
 namespace rangefinder::ranging {
 

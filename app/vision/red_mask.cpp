@@ -1,10 +1,10 @@
 // HSV conversion, two-band red threshold and erosion, each writing into a caller's buffer.
 #include "app/vision/red_mask.h"
 
+#include <stdexcept>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include <stdexcept>
 
 namespace rangefinder::vision {
 

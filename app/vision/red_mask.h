@@ -1,9 +1,9 @@
 // The colour stages of the pipeline: camera frame -> HSV -> binary red mask -> eroded mask.
 #pragma once
 
-#include "app/vision/settings.h"
-
 #include <opencv2/core/mat.hpp>
+
+#include "app/vision/settings.h"
 
 namespace rangefinder::vision {
 

@@ -2,11 +2,11 @@
 // of the target among them.
 #include "app/vision/target.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include <opencv2/imgproc.hpp>
 
 namespace rangefinder::vision {
 
@@ -39,8 +39,8 @@ Detection findTarget(const cv::Mat& mask, const VisionSettings& settings) {
 }
 
 Detection TargetDetector::measure(const cv::Mat& mask) {
-    const int count = cv::connectedComponentsWithStats(mask, labels_, stats_, centroids_, 8,
-                                                       CV_32S, cv::CCL_DEFAULT);
+    const int count = cv::connectedComponentsWithStats(mask, labels_, stats_, centroids_, 8, CV_32S,
+                                                       cv::CCL_DEFAULT);
     std::vector<int> candidates;
     for (int label = 1; label < count; ++label)
         if (stats_.at<int>(label, cv::CC_STAT_AREA) >= settings_.minAreaPx)
@@ -68,8 +68,7 @@ Detection TargetDetector::measure(const cv::Mat& mask) {
         const cv::Rect roi = (blob.box + cv::Size(2, 2) - cv::Point(1, 1)) & frame;
         cv::compare(labels_(roi), label, component_, cv::CMP_EQ);
         std::vector<std::vector<cv::Point>> contours;
-        cv::findContours(component_, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE,
-                         roi.tl());
+        cv::findContours(component_, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, roi.tl());
         if (!contours.empty()) {
             blob.outline = std::move(*std::max_element(
                 contours.begin(), contours.end(),

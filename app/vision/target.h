@@ -1,15 +1,15 @@
 // The shape stage: the connected red components of a mask -> the measured target blob.
 #pragma once
 
-#include "app/vision/red_mask.h"
-#include "app/vision/settings.h"
+#include <optional>
+#include <string_view>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
-#include <optional>
-#include <string_view>
-#include <vector>
+#include "app/vision/red_mask.h"
+#include "app/vision/settings.h"
 
 namespace rangefinder::vision {
 
@@ -23,7 +23,7 @@ enum class TargetStatus {
 std::string_view toString(TargetStatus status); // "ok", "no_target", ...
 
 struct Blob {
-    double area = 0;     // pixel count of the component: the thesis' m00
+    double area = 0;      // pixel count of the component: the thesis' m00
     cv::Point2d centroid; // (m10/m00, m01/m00), pixels
     cv::Rect box;
     bool touchesBorder = false;
@@ -53,7 +53,7 @@ public:
     Detection detect(const cv::Mat& frame, PixelFormat format = PixelFormat::Bgr);
 
     const VisionSettings& settings() const { return settings_; }
-    const cv::Mat& redMask() const { return mask_; }     // before erosion
+    const cv::Mat& redMask() const { return mask_; }      // before erosion
     const cv::Mat& erodedMask() const { return eroded_; } // what findTarget measured
 
 private:

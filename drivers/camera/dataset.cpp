@@ -1,8 +1,6 @@
 // Manifest parsing and strict image loading for recorded-frame datasets.
 #include "drivers/camera/dataset.h"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -13,10 +11,14 @@
 #include <iterator>
 #include <sstream>
 
+#include <opencv2/imgcodecs.hpp>
+
 namespace rangefinder::drivers {
 namespace {
 
-std::string quote(const std::filesystem::path& p) { return p.string(); }
+std::string quote(const std::filesystem::path& p) {
+    return p.string();
+}
 
 bool startsWith(const std::vector<unsigned char>& bytes, std::initializer_list<int> magic) {
     if (bytes.size() < magic.size())
@@ -173,7 +175,8 @@ tl::expected<cv::Mat, std::string> loadImage(const std::filesystem::path& path) 
     if (!png && !jpeg)
         return tl::unexpected(name + ": not a PNG or JPEG image");
     if (png) {
-        static constexpr std::array<unsigned char, 8> iend{'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+        static constexpr std::array<unsigned char, 8> iend{'I',  'E',  'N',  'D',
+                                                           0xAE, 0x42, 0x60, 0x82};
         if (bytes.size() < 8 + 12 || !std::equal(iend.begin(), iend.end(), bytes.end() - 8))
             return tl::unexpected(name + ": truncated PNG (no IEND chunk at the end)");
     } else {

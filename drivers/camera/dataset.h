@@ -1,20 +1,20 @@
 // The recorded-frame dataset format (DESIGN.md): a folder with manifest.csv and its images.
 #pragma once
 
-#include <opencv2/core/mat.hpp>
-#include <tl/expected.hpp>
-
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <opencv2/core/mat.hpp>
+#include <tl/expected.hpp>
+
 namespace rangefinder::drivers {
 
 struct DatasetRow {
-    int line = 0;      // line number in manifest.csv (the header is line 1)
-    std::string left;  // as written, relative to the dataset folder
+    int line = 0;     // line number in manifest.csv (the header is line 1)
+    std::string left; // as written, relative to the dataset folder
     std::string right;
     std::optional<double> actualCm;           // empty cell or no column: unknown
     std::map<std::string, std::string> extra; // any further columns, by header name

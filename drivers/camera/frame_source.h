@@ -1,12 +1,12 @@
 // FrameSource: what the appliance asks of a camera (V4L2, libcamera or a replayed dataset).
 #pragma once
 
-#include <opencv2/core/mat.hpp>
-#include <tl/expected.hpp>
-
 #include <chrono>
 #include <cstdint>
 #include <string>
+
+#include <opencv2/core/mat.hpp>
+#include <tl/expected.hpp>
 
 namespace rangefinder::drivers {
 
@@ -15,7 +15,7 @@ namespace rangefinder::drivers {
 enum class PixelFormat { Bgr, Yuyv };
 
 struct Frame {
-    cv::Mat image;                 // owns its pixels: valid after the source moves on
+    cv::Mat image; // owns its pixels: valid after the source moves on
     PixelFormat format = PixelFormat::Bgr;
     std::chrono::nanoseconds time; // CLOCK_MONOTONIC when the frame was captured
     std::uint32_t sequence = 0;    // the driver's sequence number (gaps are drops)

@@ -1,11 +1,11 @@
 // Button: the trigger as debounced press and release edges with their times.
 #pragma once
 
-#include <tl/expected.hpp>
-
 #include <chrono>
 #include <string>
 #include <vector>
+
+#include <tl/expected.hpp>
 
 namespace rangefinder::drivers {
 

@@ -1,13 +1,13 @@
 // CharDisplay: a character LCD (HD44780 16x2 or 20x4) or a stand-in that draws the same cells.
 #pragma once
 
-#include <tl/expected.hpp>
-
 #include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <tl/expected.hpp>
 
 namespace rangefinder::drivers {
 

@@ -1,12 +1,12 @@
 // The real system calls behind the Sys seam.
 #include "drivers/sys/sys.h"
 
+#include <cerrno>
+
 #include <fcntl.h>
 #include <sys/ioctl.h>
 #include <sys/mman.h>
 #include <unistd.h>
-
-#include <cerrno>
 
 namespace rangefinder::drivers {
 namespace {
@@ -22,8 +22,7 @@ public:
         } while (r == -1 && errno == EINTR);
         return r;
     }
-    void* mmap(void* addr, std::size_t length, int prot, int flags, int fd,
-               off_t offset) override {
+    void* mmap(void* addr, std::size_t length, int prot, int flags, int fd, off_t offset) override {
         return ::mmap(addr, length, prot, flags, fd, offset);
     }
     int munmap(void* addr, std::size_t length) override { return ::munmap(addr, length); }

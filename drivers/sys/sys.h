@@ -1,10 +1,10 @@
 // The syscall seam of the drivers: open/close/ioctl/mmap/poll/read/write behind one interface.
 #pragma once
 
+#include <cstddef>
+
 #include <poll.h>
 #include <sys/types.h>
-
-#include <cstddef>
 
 namespace rangefinder::drivers {
 

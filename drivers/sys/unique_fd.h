@@ -1,9 +1,9 @@
 // A move-only file descriptor that closes itself through the syscall seam.
 #pragma once
 
-#include "drivers/sys/sys.h"
-
 #include <utility>
+
+#include "drivers/sys/sys.h"
 
 namespace rangefinder::drivers {
 
@@ -13,8 +13,7 @@ public:
     UniqueFd(Sys& sys, int fd) : sys_(&sys), fd_(fd) {}
     UniqueFd(const UniqueFd&) = delete;
     UniqueFd& operator=(const UniqueFd&) = delete;
-    UniqueFd(UniqueFd&& other) noexcept
-        : sys_(other.sys_), fd_(std::exchange(other.fd_, -1)) {}
+    UniqueFd(UniqueFd&& other) noexcept : sys_(other.sys_), fd_(std::exchange(other.fd_, -1)) {}
     UniqueFd& operator=(UniqueFd&& other) noexcept {
         if (this != &other) {
             reset();

@@ -1,0 +1,13 @@
+# Tests of the `rangefinder` command: in-process runs of every subcommand and bad input, and
+# the real binary against the contract.
+rangefinder_add_gtest(cli_test SOURCES cli_test.cpp
+    LIBS rangefinder_cli rangefinder_test_support opencv_imgcodecs nlohmann_json::nlohmann_json)
+
+add_test(NAME cli_binary_solve_contract
+         COMMAND rangefinder solve --area 13466.3 --json)
+set_tests_properties(cli_binary_solve_contract PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION [[^\{"area":13466\.3,"distance_cm":32\.58[0-9]*,"status":"ok"\}]])
+add_test(NAME cli_binary_out_of_range_exits_1
+         COMMAND sh -c "$<TARGET_FILE:rangefinder> solve --area 29167.1 --json; test $? -eq 1")
+set_tests_properties(cli_binary_out_of_range_exits_1 PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION [["distance_cm":21\.91[0-9]*,"status":"out_of_range"]])

@@ -1,0 +1,32 @@
+// Tests of the status words and how failures of the two sides are combined.
+#include <gtest/gtest.h>
+
+#include "app/ranging/status.h"
+
+namespace rangefinder::ranging {
+namespace {
+
+TEST(EveryStatus, RoundTripsThroughItsWord) {
+    for (const Status s : {Status::Ok, Status::NoTarget, Status::TargetCutOff, Status::NotRound,
+                           Status::OutOfRange, Status::CameraMissing, Status::BadInput}) {
+        ASSERT_TRUE(statusFromString(toString(s)));
+        EXPECT_EQ(*statusFromString(toString(s)), s);
+    }
+    EXPECT_FALSE(statusFromString("fine"));
+}
+
+TEST(TheStatusWords, AreTheContracts) {
+    EXPECT_EQ(toString(Status::OutOfRange), "out_of_range");
+    EXPECT_EQ(toString(Status::CameraMissing), "camera_missing");
+    EXPECT_EQ(toString(Status::BadInput), "bad_input");
+}
+
+TEST(OfTwoFailures, TheMoreInformativeWins) {
+    EXPECT_EQ(moreInformative(Status::NoTarget, Status::TargetCutOff), Status::TargetCutOff);
+    EXPECT_EQ(moreInformative(Status::NotRound, Status::NoTarget), Status::NotRound);
+    EXPECT_EQ(moreInformative(Status::Ok, Status::NoTarget), Status::NoTarget);
+    EXPECT_EQ(moreInformative(Status::TargetCutOff, Status::CameraMissing), Status::CameraMissing);
+}
+
+} // namespace
+} // namespace rangefinder::ranging

@@ -1,0 +1,45 @@
+// Tests of the vision settings' defaults and range checks.
+#include <gtest/gtest.h>
+
+#include "app/vision/settings.h"
+
+namespace rangefinder::vision {
+namespace {
+
+TEST(TheVisionDefaults, AreTheThesisValues) {
+    const VisionSettings s;
+    EXPECT_EQ(s.red.hueLowMax, 10);
+    EXPECT_EQ(s.red.hueHighMin, 160);
+    EXPECT_EQ(s.red.hueHighMax, 179);
+    EXPECT_EQ(s.red.satMin, 131);
+    EXPECT_EQ(s.red.valMin, 100);
+    EXPECT_EQ(s.red.valMax, 235);
+    EXPECT_EQ(s.erodeIterations, 3);
+    EXPECT_EQ(s.erodeKernelSize, 3);
+    EXPECT_EQ(s.minAreaPx, 50);
+    EXPECT_FALSE(validate(s));
+}
+
+TEST(AVisionSetting, OutOfRangeIsNamedByItsConfigKey) {
+    VisionSettings s;
+    s.red.satMin = 300;
+    ASSERT_TRUE(validate(s));
+    EXPECT_EQ(validate(s)->rfind("vision.sat_min:", 0), 0u) << *validate(s);
+}
+
+TEST(AVisionSetting, WithCrossedLimitsIsRefused) {
+    VisionSettings s;
+    s.red.valMin = 240;
+    ASSERT_TRUE(validate(s));
+    EXPECT_NE(validate(s)->find("vision.val_min"), std::string::npos);
+}
+
+TEST(AVisionSetting, WithAnEvenKernelIsRefused) {
+    VisionSettings s;
+    s.erodeKernelSize = 4;
+    ASSERT_TRUE(validate(s));
+    EXPECT_NE(validate(s)->find("odd"), std::string::npos);
+}
+
+} // namespace
+} // namespace rangefinder::vision
