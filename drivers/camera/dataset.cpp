@@ -160,11 +160,19 @@ tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir
 
 tl::expected<cv::Mat, std::string> loadImage(const std::filesystem::path& path) {
     const std::string name = quote(path);
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+        return tl::unexpected(name + ": not a regular file");
     std::ifstream in(path, std::ios::binary);
     if (!in)
         return tl::unexpected(name + ": cannot open: " + std::strerror(errno));
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
-                                     std::istreambuf_iterator<char>());
+    std::vector<unsigned char> bytes;
+    try {
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    } catch (const std::exception& e) {
+        return tl::unexpected(name + ": read error: " + e.what());
+    }
     if (in.bad())
         return tl::unexpected(name + ": read error: " + std::strerror(errno));
     if (bytes.empty())
