@@ -33,6 +33,7 @@ find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(spdlog 1.10 REQUIRED)
+find_package(tl-expected 1.0 REQUIRED)
 
 # Each folder is one library (or program) with its own CMakeLists.txt; a folder that does
 # not exist yet is simply not built.

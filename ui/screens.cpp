@@ -72,6 +72,10 @@ Lines ready(Layout layout, bool continuous) {
     return frame(layout, lines);
 }
 
+Lines asleep(Layout layout) {
+    return frame(layout, {"Asleep", "Press to wake"});
+}
+
 Lines measuring(Layout layout, int done, int total) {
     const int width = layout.columns;
     const int filled = total > 0 ? std::clamp(done * width / total, 0, width) : 0;
@@ -100,7 +104,7 @@ Lines result(Layout layout, Units units, const ResultView& v) {
         marks.pop_back(); // live readings are not stored one by one
 
     const double pm = inUnits(v.plusMinusCm, units);
-    const std::string count = "n=" + std::to_string(v.pairs);
+    const std::string count = v.note.empty() ? "n=" + std::to_string(v.pairs) : v.note;
     std::string second;
     if (v.range == ResultView::Range::Inside) {
         std::string band = std::string(1, kPlusMinus) + number(pm, pm < 1 ? 2 : 1);

@@ -38,6 +38,7 @@ struct ResultView {
     std::optional<std::int64_t> id; // history row, when saved
     bool continuous = false;
     std::optional<double> leftArea, rightArea; // shown on 4-row displays
+    std::string note; // replaces the count on the second line ("disk full")
 };
 
 enum class Message {
@@ -55,6 +56,7 @@ enum class Message {
 
 Lines splash(Layout layout, std::string_view version);
 Lines ready(Layout layout, bool continuous);
+Lines asleep(Layout layout); // the cameras are off to save the battery
 Lines measuring(Layout layout, int done, int total);
 Lines result(Layout layout, Units units, const ResultView& view);
 Lines message(Layout layout, Message message);

@@ -1,5 +1,4 @@
 # Camera drivers: FrameSource implementations and the recorded-frame dataset format.
-find_package(tl-expected REQUIRED)
 
 add_library(rangefinder_camera dataset.cpp)
 target_include_directories(rangefinder_camera PUBLIC ${PROJECT_SOURCE_DIR})

@@ -42,6 +42,16 @@ TEST(TheResultScreen, MarksAReadingThatWasNotSaved) {
     EXPECT_EQ(result(k16x2, Units::Centimetres, v)[0].back(), kUnsaved);
 }
 
+TEST(TheResultScreen, CanSayTheDiskIsFullInsteadOfTheCount) {
+    ResultView v = reading(37.4);
+    v.saved = ResultView::Saved::No;
+    v.note = "disk full";
+    EXPECT_EQ(result(k16x2, Units::Centimetres, v)[1],
+              std::string(1, kPlusMinus) + "0.20" + std::string(2, ' ') + "disk full");
+}
+
+TEST(TheAsleepScreen, SaysHowToWake) { EXPECT_THAT(asleep(k16x2)[1], StartsWith("Press to wake")); }
+
 TEST(TheResultScreen, ShowsInchesWhenAsked) {
     const Lines l = result(k16x2, Units::Inches, reading(25.4, 2.54));
     EXPECT_THAT(l[0], StartsWith("10.0 in"));
