@@ -50,7 +50,9 @@ TEST(TheResultScreen, CanSayTheDiskIsFullInsteadOfTheCount) {
               std::string(1, kPlusMinus) + "0.20" + std::string(2, ' ') + "disk full");
 }
 
-TEST(TheAsleepScreen, SaysHowToWake) { EXPECT_THAT(asleep(k16x2)[1], StartsWith("Press to wake")); }
+TEST(TheAsleepScreen, SaysHowToWake) {
+    EXPECT_THAT(asleep(k16x2)[1], StartsWith("Press to wake"));
+}
 
 TEST(TheResultScreen, ShowsInchesWhenAsked) {
     const Lines l = result(k16x2, Units::Inches, reading(25.4, 2.54));
