@@ -14,11 +14,13 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     app.name("rangefinder");
     app.set_version_flag("--version", "rangefinder " RANGEFINDER_VERSION);
     app.require_subcommand(1);
-    app.footer("Exit codes: 0 measured ok, 1 ran but not ok, 2 usage or bad input.");
+    app.footer(
+        "Exit codes: 0 measured ok, 1 ran but not ok, 2 usage or bad input, 78 bad settings.");
 
     Action action;
     addSolveCommand(app, action);
     addMeasureCommand(app, action);
+    addConfigCommand(app, action);
 
     try {
         app.parse(argc, argv);

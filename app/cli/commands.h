@@ -5,6 +5,9 @@
 #include <ostream>
 
 #include <CLI/App.hpp>
+#include <tl/expected.hpp>
+
+#include "app/config/config.h"
 
 namespace rangefinder::cli {
 
@@ -19,5 +22,9 @@ using Action = std::function<int(Streams)>;
 // Each adds its subcommand to `app` and sets `action` when that subcommand is chosen.
 void addSolveCommand(CLI::App& app, Action& action);
 void addMeasureCommand(CLI::App& app, Action& action);
+void addConfigCommand(CLI::App& app, Action& action);
+
+// The settings named by a --config option: the file, or the defaults when none is given.
+tl::expected<config::Config, std::string> loadConfigOption(const std::string& path);
 
 } // namespace rangefinder::cli

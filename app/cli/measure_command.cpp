@@ -13,7 +13,7 @@ namespace rangefinder::cli {
 namespace {
 
 struct MeasureOptions {
-    std::string left, right, dataset;
+    std::string left, right, dataset, config;
     bool json = false;
     bool table = false;
 };
@@ -43,13 +43,14 @@ ranging::PairReading measureImages(const cv::Mat& left, const cv::Mat& right,
     return ranging::measurePair(detectLeft.detect(left), detectRight.detect(right), model);
 }
 
-int measureOne(const MeasureOptions& opt, Streams io, const ranging::DistanceModel& model) {
+int measureOne(const MeasureOptions& opt, Streams io, const config::Config& settings,
+               const ranging::DistanceModel& model) {
     auto images = loadPair(opt.left, opt.right);
     if (!images) {
         io.err << "rangefinder measure: " << images.error() << "\n";
         return kBadInput;
     }
-    vision::TargetDetector left, right;
+    vision::TargetDetector left(settings.vision), right(settings.vision);
     const ranging::PairReading pair =
         measureImages(images->first, images->second, left, right, model);
     if (opt.json)
@@ -59,7 +60,8 @@ int measureOne(const MeasureOptions& opt, Streams io, const ranging::DistanceMod
     return pair.status == ranging::Status::Ok ? kMeasured : kNotOk;
 }
 
-int measureDataset(const MeasureOptions& opt, Streams io, const ranging::DistanceModel& model) {
+int measureDataset(const MeasureOptions& opt, Streams io, const config::Config& settings,
+                   const ranging::DistanceModel& model) {
     auto dataset = drivers::readManifest(opt.dataset);
     if (!dataset) {
         io.err << "rangefinder measure: " << dataset.error() << "\n";
@@ -69,7 +71,7 @@ int measureDataset(const MeasureOptions& opt, Streams io, const ranging::Distanc
     // nothing half-written on stdout.
     std::vector<Row> rows;
     rows.reserve(dataset->rows.size());
-    vision::TargetDetector left, right;
+    vision::TargetDetector left(settings.vision), right(settings.vision);
     for (const drivers::DatasetRow& row : dataset->rows) {
         auto images = loadPair(dataset->leftPath(row), dataset->rightPath(row));
         if (!images) {
@@ -120,15 +122,24 @@ void addMeasureCommand(CLI::App& app, Action& action) {
     auto* table = cmd->add_flag("--table", opt->table,
                                 "With --dataset: the thesis' table, grouped by actual distance");
     json->excludes(table);
+    cmd->add_option("--config", opt->config,
+                    "Settings file (TOML): the same thresholds and model as the device");
     table->needs(dataset);
-    cmd->footer("Exit codes: 0 every pair ok, 1 some pair not ok, 2 usage or bad input.");
+    cmd->footer(
+        "Exit codes: 0 every pair ok, 1 some pair not ok, 2 usage or bad input, 78 bad settings.");
     cmd->callback([opt, &action] {
         if (opt->dataset.empty() && opt->left.empty())
             throw CLI::RequiredError("--left and --right, or --dataset");
         action = [opt](Streams io) {
-            const ranging::AreaCubicModel model;
-            return opt->dataset.empty() ? measureOne(*opt, io, model)
-                                        : measureDataset(*opt, io, model);
+            auto settings = loadConfigOption(opt->config);
+            if (!settings) {
+                io.err << "rangefinder measure: " << settings.error() << "\n";
+                return int(kBadConfig);
+            }
+            const ranging::AreaCubicModel model(ranging::Cubic{settings->ranging.cubic},
+                                                settings->ranging.span);
+            return opt->dataset.empty() ? measureOne(*opt, io, *settings, model)
+                                        : measureDataset(*opt, io, *settings, model);
         };
     });
 }

@@ -13,6 +13,7 @@ namespace {
 
 struct SolveOptions {
     std::string area;
+    std::string config;
     bool json = false;
 };
 
@@ -29,7 +30,13 @@ int solveArea(const SolveOptions& opt, Streams io) {
                << " must be a finite, positive area in pixels\n";
         return kBadInput;
     }
-    const ranging::AreaCubicModel model;
+    auto settings = loadConfigOption(opt.config);
+    if (!settings) {
+        io.err << "rangefinder solve: " << settings.error() << "\n";
+        return kBadConfig;
+    }
+    const ranging::AreaCubicModel model(ranging::Cubic{settings->ranging.cubic},
+                                        settings->ranging.span);
     const std::optional<double> distance = model.distanceForArea(area);
     const ranging::Status status = distance && model.span().contains(*distance)
                                        ? ranging::Status::Ok
@@ -59,7 +66,9 @@ void addSolveCommand(CLI::App& app, Action& action) {
     cmd->add_option("--area", opt->area, "Mean blob area of the two cameras, in pixels")
         ->required();
     cmd->add_flag("--json", opt->json, R"(Print {"area","distance_cm","status"})");
-    cmd->footer("Exit codes: 0 in range, 1 out of the calibrated range, 2 bad input.");
+    cmd->add_option("--config", opt->config, "Settings file (TOML) for the model and its span");
+    cmd->footer(
+        "Exit codes: 0 in range, 1 out of the calibrated range, 2 bad input, 78 bad settings.");
     cmd->callback([opt, &action] { action = [opt](Streams io) { return solveArea(*opt, io); }; });
 }
 

@@ -31,8 +31,9 @@ struct VisionSettings {
     int borderMarginPx = 0;
 };
 
-// The first setting that is out of its range, as "key: reason"; nullopt when all are valid.
-// Keys are the config file's names (vision.hue_low_max, ...).
+// The first setting that contradicts another (a band whose start is past its end, an even
+// kernel), as "key: reason"; nullopt when they agree. Each value's own range is checked
+// where it is read (app/config). Keys are the config file's names (vision.hue_low_max, ...).
 std::optional<std::string> validate(const VisionSettings& settings);
 
 } // namespace rangefinder::vision

@@ -373,10 +373,48 @@ TEST_F(DatasetFixture, AFolderWithoutAManifestIsNamed) {
     EXPECT_THAT(r.err, HasSubstr("manifest.csv"));
 }
 
+// ---- settings --------------------------------------------------------------------------
+
+TEST(ABadSettingsFile, StopsMeasureAndSolveWithItsLineAndExit78) {
+    test::TempDir dir;
+    const auto bad = dir.write("rf.toml", "[vision]\nsat_min = 999\n");
+    const auto l = discFrame(dir, "l.png", 330, 240, 69);
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"measure", "--config", bad, "--left", l, "--right", l},
+          std::vector<std::string>{"solve", "--config", bad, "--area", "13466.3"}}) {
+        const Outcome r = rangefinder(args);
+        EXPECT_EQ(r.code, kBadConfig);
+        EXPECT_EQ(r.out, "");
+        EXPECT_THAT(r.err, HasSubstr(bad.string() + ":2: vision.sat_min: 999 is outside"));
+    }
+}
+
+TEST(ASettingsFile, ChangesWhatMeasureSees) {
+    test::TempDir dir;
+    const auto l = discFrame(dir, "l.png", 330, 240, 69);
+    const auto strict = dir.write("rf.toml", "[vision]\nsat_min = 250\n"); // ruby's S is 205
+    const Outcome r =
+        rangefinder({"measure", "--config", strict, "--left", l, "--right", l, "--json"});
+    EXPECT_EQ(r.code, kNotOk);
+    EXPECT_EQ(Json::parse(r.out)["status"], "no_target");
+}
+
+TEST(ConfigCheck, SaysOkForTheExampleAnd78ForABadFile) {
+    test::TempDir dir;
+    const Outcome example = rangefinder({"config", "--example"});
+    EXPECT_EQ(example.code, 0);
+    const auto good = dir.write("good.toml", example.out);
+    EXPECT_EQ(rangefinder({"config", "--check", good}).code, 0);
+    const auto bad = dir.write("bad.toml", "[measure]\ncapture = \"later\"\n");
+    const Outcome r = rangefinder({"config", "--check", bad});
+    EXPECT_EQ(r.code, kBadConfig);
+    EXPECT_THAT(r.err, HasSubstr(":2: measure.capture:"));
+}
+
 // ---- help ------------------------------------------------------------------------------
 
 TEST(EverySubcommand, HasHelp) {
-    for (const char* cmd : {"solve", "measure"}) {
+    for (const char* cmd : {"solve", "measure", "config"}) {
         const Outcome r = rangefinder({cmd, "--help"});
         EXPECT_EQ(r.code, 0) << cmd;
         EXPECT_THAT(r.out, HasSubstr("Usage")) << cmd;

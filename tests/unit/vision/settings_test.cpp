@@ -20,13 +20,6 @@ TEST(TheVisionDefaults, AreTheThesisValues) {
     EXPECT_FALSE(validate(s));
 }
 
-TEST(AVisionSetting, OutOfRangeIsNamedByItsConfigKey) {
-    VisionSettings s;
-    s.red.satMin = 300;
-    ASSERT_TRUE(validate(s));
-    EXPECT_EQ(validate(s)->rfind("vision.sat_min:", 0), 0u) << *validate(s);
-}
-
 TEST(AVisionSetting, WithCrossedLimitsIsRefused) {
     VisionSettings s;
     s.red.valMin = 240;

@@ -1,0 +1,50 @@
+// `rangefinder config`: print the documented example settings, or check a settings file.
+#include <memory>
+
+#include "app/cli/cli.h"
+#include "app/cli/commands.h"
+#include "app/config/config.h"
+
+namespace rangefinder::cli {
+namespace {
+
+struct ConfigOptions {
+    bool example = false;
+    std::string check;
+};
+
+int runConfig(const ConfigOptions& opt, Streams io) {
+    if (opt.example) {
+        io.out << config::example();
+        return kMeasured;
+    }
+    auto c = config::load(opt.check);
+    if (!c) {
+        io.err << "rangefinder config: " << c.error() << "\n";
+        return kBadConfig;
+    }
+    io.out << opt.check << ": ok\n";
+    return kMeasured;
+}
+
+} // namespace
+
+tl::expected<config::Config, std::string> loadConfigOption(const std::string& path) {
+    if (path.empty())
+        return config::Config{};
+    return config::load(path);
+}
+
+void addConfigCommand(CLI::App& app, Action& action) {
+    auto opt = std::make_shared<ConfigOptions>();
+    CLI::App* cmd = app.add_subcommand("config", "Print the example settings or check a file");
+    auto* example = cmd->add_flag("--example", opt->example,
+                                  "Print every setting with its meaning and default");
+    auto* check = cmd->add_option("--check", opt->check, "Check a settings file (TOML)");
+    example->excludes(check);
+    cmd->require_option(1);
+    cmd->footer("Exit codes: 0 ok, 2 usage, 78 the file has a bad setting (file:line: key).");
+    cmd->callback([opt, &action] { action = [opt](Streams io) { return runConfig(*opt, io); }; });
+}
+
+} // namespace rangefinder::cli

@@ -1,0 +1,9 @@
+# Settings: /etc/rangefinder/rangefinder.toml (toml++) -> one Config, with file:line errors.
+find_package(tomlplusplus REQUIRED)
+
+add_library(rangefinder_config config.cpp schema.cpp)
+target_include_directories(rangefinder_config PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rangefinder_config
+    PUBLIC rangefinder_vision rangefinder_ranging rangefinder_appliance tl::expected
+    PRIVATE tomlplusplus::tomlplusplus rangefinder_log)
+install(FILES rangefinder.toml DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/rangefinder)

@@ -1,0 +1,85 @@
+// The one description of every setting: key, field, range and meaning.
+#include "app/config/schema.h"
+
+namespace rangefinder::config {
+
+void describe(Config& c, Binder& b) {
+    b.section("vision", "Finding the red disc in each frame (thesis ch. 3.4). Hue is OpenCV's "
+                        "0..179, S and V 0..255.\nRed wraps around hue 0: two bands.");
+    vision::VisionSettings& v = c.vision;
+    b.integer("hue_low_min", v.red.hueLowMin, 0, 179, "lower red band, first hue");
+    b.integer("hue_low_max", v.red.hueLowMax, 0, 179, "lower red band, last hue");
+    b.integer("hue_high_min", v.red.hueHighMin, 0, 179, "upper red band, first hue");
+    b.integer("hue_high_max", v.red.hueHighMax, 0, 179, "upper red band, last hue");
+    b.integer("sat_min", v.red.satMin, 0, 255, "least saturation that counts as red");
+    b.integer("sat_max", v.red.satMax, 0, 255, "most saturation that counts as red");
+    b.integer("val_min", v.red.valMin, 0, 255, "least brightness (darker is shadow)");
+    b.integer("val_max", v.red.valMax, 0, 255, "most brightness (brighter is glare)");
+    b.integer("erode_iterations", v.erodeIterations, 0, 20, "erosions of the red mask");
+    b.integer("erode_kernel_size", v.erodeKernelSize, 1, 15, "odd size of the erosion square");
+    b.number("min_area_px", v.minAreaPx, 1, 1e8, "smallest blob that can be the target, pixels");
+    b.number("min_roundness", v.minRoundness, 0, 1,
+             "4*pi*area/hull perimeter^2 a blob needs to be the disc (square: 0.79)");
+    b.integer("border_margin_px", v.borderMarginPx, 0, 100,
+              "a blob this close to the edge is cut off");
+
+    b.section("ranging", "From the two blob areas to a distance: area = c0 + c1 x + c2 x^2 + "
+                         "c3 x^3 (x in cm, thesis eq. 3.2).");
+    b.numbers("cubic",
+              {&c.ranging.cubic[0], &c.ranging.cubic[1], &c.ranging.cubic[2], &c.ranging.cubic[3]},
+              "[c0, c1, c2, c3] of the area cubic");
+    b.number("span_min_cm", c.ranging.span.minCm, 0, 10000,
+             "nearest calibrated distance (below: \"<25 cm\")");
+    b.number("span_max_cm", c.ranging.span.maxCm, 0, 10000,
+             "farthest calibrated distance (above: \">50 cm\")");
+
+    appliance::ApplianceSettings& a = c.appliance;
+    b.section("measure", "What a press of the trigger does.");
+    b.size("pairs_per_reading", a.pairsPerReading, 1, 1000,
+           "stereo pairs averaged into one reading (the thesis took 10)");
+    b.enumeration("capture", a.capture,
+                  Choices<appliance::Capture>{{"ring", appliance::Capture::Ring},
+                                              {"after_press", appliance::Capture::AfterPress}},
+                  "ring: the pairs seen while aiming (instant); after_press: the next pairs");
+    b.duration("ring_max_age_ms", a.ringMaxAge, 1, 60000,
+               "pairs older than this at the press are not used");
+    b.duration("timeout_ms", a.measureTimeout, 1, 60000, "longest wait for pairs after a press");
+    b.duration("long_press_ms", a.gestures.longPress, 100, 10000,
+               "hold this long to toggle continuous mode");
+    b.duration("very_long_press_ms", a.gestures.veryLongPress, 1000, 60000,
+               "hold this long to power off");
+    b.duration("continuous_refresh_ms", a.continuousRefresh, 10, 10000,
+               "how often continuous mode redraws the reading");
+    b.size("continuous_window", a.continuousWindow, 1, 1000, "pairs averaged by continuous mode");
+    b.boolean("record", a.record, "save the frames of every reading as a dataset");
+
+    b.section("power", "Battery care.");
+    b.duration("idle_timeout_s", a.idleTimeout, 0, 86400,
+               "stop the cameras after this long without a press (0: never)");
+    b.duration("splash_ms", a.splashTime, 0, 10000, "how long the version is shown at start");
+
+    b.section("display", "What the LCD shows.");
+    b.integer("columns", a.layout.columns, 8, 40, "characters per line (16 or 20)");
+    b.integer("rows", a.layout.rows, 1, 4, "lines (2 or 4)");
+    b.enumeration("units", a.units,
+                  Choices<ui::Units>{{"cm", ui::Units::Centimetres}, {"in", ui::Units::Inches}},
+                  "distance units");
+    b.enumeration("uncertainty", a.uncertainty,
+                  Choices<ui::Uncertainty>{{"standard_error", ui::Uncertainty::StandardError},
+                                           {"three_sigma", ui::Uncertainty::ThreeSigma}},
+                  "the +- shown: s/sqrt(n) or 3 s/sqrt(n)");
+
+    b.section("history", "Where readings are stored (SQLite).");
+    b.text("path", c.history.path,
+           "database file; empty: $STATE_DIRECTORY/history.db or /var/lib/rangefinder/history.db");
+    b.duration("retry_s", a.saveRetry, 1, 3600, "retry unsaved readings (disk full) this often");
+
+    b.section("record", "Recorded frames (datasets in the manifest.csv format).");
+    b.text("dir", c.record.dir, "folder for recordings; empty: $STATE_DIRECTORY/recordings");
+
+    b.section("log", "Logging.");
+    b.text("levels", c.log.levels,
+           "level, or per category: \"warn,Camera=debug\" (RANGEFINDER_LOG overrides)");
+}
+
+} // namespace rangefinder::config

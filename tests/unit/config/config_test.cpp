@@ -1,0 +1,143 @@
+// Tests of the settings file: defaults, values, and a file:line message for every mistake.
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "app/config/config.h"
+
+namespace rangefinder::config {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+std::string errorOf(const std::string& text) {
+    auto c = parse(text, "rf.toml");
+    return c ? std::string("(no error)") : c.error();
+}
+
+TEST(AnEmptyFile, GivesTheThesisDefaults) {
+    auto c = parse("", "rf.toml");
+    ASSERT_TRUE(c) << c.error();
+    EXPECT_EQ(c->vision.red.satMin, 131);
+    EXPECT_EQ(c->vision.erodeIterations, 3);
+    EXPECT_EQ(c->ranging.span.minCm, 25);
+    EXPECT_EQ(c->ranging.cubic[3], -0.94447);
+    EXPECT_EQ(c->appliance.pairsPerReading, 10u);
+    EXPECT_EQ(c->appliance.layout.columns, 16);
+}
+
+TEST(ASettingsFile, SetsWhatItNames) {
+    auto c = parse(R"(
+[vision]
+sat_min = 120
+min_roundness = 0.8
+[ranging]
+cubic = [100000, -6000, 120, -0.9]
+span_max_cm = 60
+[measure]
+capture = "after_press"
+pairs_per_reading = 5
+long_press_ms = 800
+[display]
+units = "in"
+columns = 20
+rows = 4
+[log]
+levels = "warn,Camera=debug"
+)",
+                   "rf.toml");
+    ASSERT_TRUE(c) << c.error();
+    EXPECT_EQ(c->vision.red.satMin, 120);
+    EXPECT_EQ(c->vision.minRoundness, 0.8);
+    EXPECT_EQ(c->ranging.cubic[0], 100000);
+    EXPECT_EQ(c->ranging.span.maxCm, 60);
+    EXPECT_EQ(c->appliance.capture, appliance::Capture::AfterPress);
+    EXPECT_EQ(c->appliance.pairsPerReading, 5u);
+    EXPECT_EQ(c->appliance.gestures.longPress, std::chrono::milliseconds(800));
+    EXPECT_EQ(c->appliance.units, ui::Units::Inches);
+    EXPECT_EQ(c->appliance.layout.rows, 4);
+    EXPECT_EQ(c->log.levels, "warn,Camera=debug");
+    EXPECT_THAT(c->text, HasSubstr("sat_min = 120"));
+}
+
+TEST(AnUnknownKey, IsNamedWithItsLineAndTheNearestKnownKey) {
+    EXPECT_EQ(errorOf("[vision]\n\nsat_mn = 3\n"),
+              "rf.toml:3: vision.sat_mn: unknown key (did you mean vision.sat_min?)");
+}
+
+TEST(AnUnknownSection, IsNamed) {
+    EXPECT_THAT(errorOf("[visoin]\nsat_min = 3\n"),
+                StartsWith("rf.toml:1: visoin: unknown section (did you mean vision?)"));
+}
+
+TEST(AWrongType, IsNamedWithItsLine) {
+    EXPECT_EQ(errorOf("[vision]\nsat_min = \"high\"\n"),
+              "rf.toml:2: vision.sat_min: expected an integer (0..255)");
+    EXPECT_THAT(errorOf("[measure]\nrecord = 1\n"),
+                StartsWith("rf.toml:2: measure.record: expected true or false"));
+    EXPECT_THAT(errorOf("[ranging]\ncubic = [1, 2]\n"),
+                StartsWith("rf.toml:2: ranging.cubic: expected an array of 4 numbers"));
+    EXPECT_THAT(errorOf("vision = 3\n"), StartsWith("rf.toml:1: vision: expected a table"));
+}
+
+TEST(AValueOutOfRange, IsNamedWithItsLine) {
+    EXPECT_EQ(errorOf("[vision]\nsat_min = 300\n"),
+              "rf.toml:2: vision.sat_min: 300 is outside (0..255)");
+    EXPECT_THAT(errorOf("[vision]\nmin_roundness = 1.5\n"),
+                StartsWith("rf.toml:2: vision.min_roundness: 1.5 is outside"));
+}
+
+TEST(AnUnknownWord, ListsTheWordsThatWork) {
+    EXPECT_EQ(errorOf("[display]\nunits = \"feet\"\n"),
+              "rf.toml:2: display.units: \"feet\" is not one of \"cm\", \"in\"");
+}
+
+TEST(SettingsThatContradictEachOther, AreNamedAtTheLineOfTheFirst) {
+    EXPECT_THAT(errorOf("[vision]\nval_min = 240\n"), StartsWith("rf.toml:2: vision.val_min:"));
+    EXPECT_THAT(errorOf("[ranging]\nspan_min_cm = 60\n"),
+                StartsWith("rf.toml:2: ranging.span_min_cm: must be less"));
+    EXPECT_THAT(errorOf("[vision]\nerode_kernel_size = 4\n"), HasSubstr("must be odd"));
+    EXPECT_THAT(errorOf("[log]\nlevels = \"loud\"\n"), StartsWith("rf.toml:2: log.levels:"));
+}
+
+TEST(ATomlSyntaxError, IsNamedWithItsLine) {
+    EXPECT_THAT(errorOf("[vision]\nsat_min = = 3\n"), StartsWith("rf.toml:2: "));
+}
+
+TEST(AMissingFile, IsNamed) {
+    auto c = load("/nonexistent/rangefinder.toml");
+    ASSERT_FALSE(c);
+    EXPECT_THAT(c.error(), StartsWith("/nonexistent/rangefinder.toml: cannot open"));
+}
+
+TEST(TheExample, ParsesToTheDefaults) {
+    auto c = parse(example(), "example");
+    ASSERT_TRUE(c) << c.error();
+    const Config defaults;
+    EXPECT_EQ(c->vision.red.valMax, defaults.vision.red.valMax);
+    EXPECT_EQ(c->ranging.cubic, defaults.ranging.cubic);
+    EXPECT_EQ(c->appliance.measureTimeout, defaults.appliance.measureTimeout);
+}
+
+TEST(TheExample, DocumentsEveryKey) {
+    const std::string text = example();
+    for (const char* key : {"hue_low_min", "sat_min", "erode_iterations", "min_roundness", "cubic",
+                            "span_max_cm", "pairs_per_reading", "capture", "idle_timeout_s",
+                            "units", "uncertainty", "path", "levels"})
+        EXPECT_THAT(text, HasSubstr(std::string("\n") + key + " = ")) << key;
+}
+
+TEST(TheInstalledConfigFile, IsExactlyTheGeneratedExample) {
+    std::ifstream in(std::string(RANGEFINDER_SOURCE_DIR) + "/app/config/rangefinder.toml");
+    ASSERT_TRUE(in);
+    std::ostringstream text;
+    text << in.rdbuf();
+    EXPECT_EQ(text.str(), example())
+        << "regenerate: rangefinder config --example > app/config/rangefinder.toml";
+}
+
+} // namespace
+} // namespace rangefinder::config
