@@ -15,6 +15,9 @@ option(RANGEFINDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSa
 option(BUILD_TESTING "Build the tests" ON)
 
 include(GNUInstallDirs)
+if(BUILD_TESTING)
+    enable_testing()
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
                     -Wunused -Woverloaded-virtual -Wformat=2
@@ -48,6 +51,5 @@ foreach(folder IN LISTS RANGEFINDER_FOLDERS)
 endforeach()
 
 if(BUILD_TESTING)
-    enable_testing()
     add_subdirectory(tests)
 endif()
