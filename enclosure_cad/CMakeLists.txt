@@ -4,8 +4,6 @@ find_program(ADMESH_EXECUTABLE admesh)
 if(NOT BUILD_TESTING)
     return()
 endif()
-# the top level enables testing only after it has added the source folders
-enable_testing()
 if(NOT OPENSCAD_EXECUTABLE OR NOT ADMESH_EXECUTABLE)
     message(WARNING "openscad or admesh not found: the enclosure (cad) tests are not registered")
     return()
