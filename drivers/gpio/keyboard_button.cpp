@@ -1,0 +1,81 @@
+// KeyboardButton: non-canonical terminal input, each configured key a synthetic press.
+#include "drivers/gpio/keyboard_button.h"
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <optional>
+
+#include <poll.h>
+
+#include "app/log/log.h"
+
+namespace rangefinder::drivers {
+
+KeyboardButton::KeyboardButton(KeyboardButtonConfig config) : config_(std::move(config)) {}
+
+KeyboardButton::~KeyboardButton() {
+    restore();
+}
+
+void KeyboardButton::restore() {
+    if (raw_)
+        ::tcsetattr(config_.fd, TCSANOW, &saved_);
+    raw_ = false;
+}
+
+tl::expected<void, std::string> KeyboardButton::open() {
+    restore();
+    if (!::isatty(config_.fd))
+        return tl::unexpected(std::string("keyboard button: fd ") + std::to_string(config_.fd) +
+                              " is not a terminal");
+    if (::tcgetattr(config_.fd, &saved_) != 0)
+        return tl::unexpected(std::string("keyboard button: tcgetattr: ") + std::strerror(errno));
+    termios raw = saved_;
+    raw.c_lflag &= ~static_cast<tcflag_t>(ICANON | ECHO);
+    // read() returns at once with what is there, so the fd itself stays blocking (it is
+    // shared with the shell, which would inherit O_NONBLOCK).
+    raw.c_cc[VMIN] = 0;
+    raw.c_cc[VTIME] = 0;
+    if (::tcsetattr(config_.fd, TCSANOW, &raw) != 0)
+        return tl::unexpected(std::string("keyboard button: tcsetattr: ") + std::strerror(errno));
+    raw_ = true;
+    log::get("Button")->info("keyboard: space or Enter presses, 'l' presses long");
+    return {};
+}
+
+tl::expected<std::vector<ButtonEvent>, std::string> KeyboardButton::read() {
+    if (!raw_)
+        return tl::unexpected(std::string("keyboard button: not open"));
+    std::vector<ButtonEvent> out;
+    while (true) {
+        pollfd p{config_.fd, POLLIN, 0};
+        if (::poll(&p, 1, 0) <= 0)
+            break;
+        if (p.revents & (POLLHUP | POLLERR | POLLNVAL))
+            return tl::unexpected(std::string("keyboard button: the terminal hung up"));
+        std::array<char, 64> keys{};
+        const ssize_t n = ::read(config_.fd, keys.data(), keys.size());
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0)
+            return tl::unexpected(std::string("keyboard button: read: ") + std::strerror(errno));
+        if (n == 0)
+            break;
+        for (ssize_t i = 0; i < n; ++i) {
+            const char key = keys[static_cast<std::size_t>(i)];
+            std::optional<PressKind> kind;
+            if (config_.pressKeys.find(key) != std::string::npos)
+                kind = PressKind::Short;
+            else if (config_.longKeys.find(key) != std::string::npos)
+                kind = PressKind::Long;
+            if (kind) {
+                const auto edges = press_.next(*kind, monotonicNow());
+                out.insert(out.end(), edges.begin(), edges.end());
+            }
+        }
+    }
+    return out;
+}
+
+} // namespace rangefinder::drivers

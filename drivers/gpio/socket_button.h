@@ -1,0 +1,57 @@
+// SocketButton: presses sent by `rangefinder press` over the daemon's control socket.
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include <sys/types.h>
+
+#include "drivers/gpio/button.h"
+#include "drivers/gpio/control_socket.h"
+#include "drivers/gpio/poller.h"
+#include "drivers/gpio/synthetic_press.h"
+#include "drivers/sys/unique_fd.h"
+
+namespace rangefinder::drivers {
+
+struct SocketButtonConfig {
+    std::string path = defaultControlSocketPath();
+    mode_t mode = 0660; // connecting needs write permission: owner and group only
+};
+
+// Listens on a SOCK_SEQPACKET socket created with `mode` from the start (bound under a
+// temporary name, chmod-ed, then renamed into place, so it is never reachable with a looser
+// mode). Each "press"/"long" becomes a Pressed/Released pair (SyntheticPress) and is
+// acknowledged. A stale socket file left by a crashed daemon is replaced; a live one is an
+// error. fd() is an epoll set of the listening socket and the clients not yet served.
+class SocketButton final : public Button {
+public:
+    explicit SocketButton(SocketButtonConfig config = {});
+    ~SocketButton() override; // removes the socket file it created
+
+    std::string name() const override { return "socket " + config_.path; }
+    tl::expected<void, std::string> open() override;
+    int fd() const override { return listen_ ? poller_.fd() : -1; }
+    tl::expected<std::vector<ButtonEvent>, std::string> read() override;
+
+private:
+    struct Client {
+        UniqueFd fd;
+        std::chrono::nanoseconds since;
+    };
+    void acceptAll(std::chrono::nanoseconds now);
+    // True when the client is done with (served, gone or too slow).
+    bool serve(Client& client, std::chrono::nanoseconds now, std::vector<ButtonEvent>& out);
+    void close();
+
+    SocketButtonConfig config_;
+    UniqueFd listen_;
+    Poller poller_;
+    std::vector<Client> clients_;
+    SyntheticPress press_;
+    dev_t dev_ = 0;
+    ino_t inode_ = 0;
+};
+
+} // namespace rangefinder::drivers
