@@ -4,6 +4,8 @@ target_include_directories(rangefinder_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_cli
     PUBLIC rangefinder_ranging rangefinder_vision rangefinder_camera
     PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_sources(rangefinder_cli PRIVATE press_command.cpp)
+target_link_libraries(rangefinder_cli PRIVATE rangefinder_gpio)
 target_compile_definitions(rangefinder_cli PRIVATE RANGEFINDER_VERSION="${PROJECT_VERSION}")
 
 add_executable(rangefinder main.cpp)
