@@ -21,6 +21,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addSolveCommand(app, action);
     addMeasureCommand(app, action);
     addConfigCommand(app, action);
+    addPressCommand(app, action);
 
     try {
         app.parse(argc, argv);

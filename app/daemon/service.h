@@ -1,0 +1,49 @@
+// The daemon's side of systemd: sd_notify (READY, STATUS, WATCHDOG, STOPPING), the journal
+// entry of each reading, and power-off through logind.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+#include "app/appliance/ports.h"
+
+namespace rangefinder::daemon {
+
+class ServiceManager {
+public:
+    ServiceManager();
+
+    bool notifying() const { return notifying_; } // NOTIFY_SOCKET is set
+    // Half of WatchdogSec= when the manager expects keep-alives from this process.
+    std::optional<std::chrono::microseconds> keepAliveInterval() const { return keepAlive_; }
+
+    void ready(const std::string& status);
+    void status(const std::string& status);
+    void keepAlive();
+    void stopping();
+
+private:
+    bool notifying_ = false;
+    std::optional<std::chrono::microseconds> keepAlive_;
+    std::string lastStatus_;
+};
+
+// True when stderr is connected to the journal (JOURNAL_STREAM names it), so logs and the
+// reading entries go to journald with fields.
+bool stderrIsJournal();
+
+// One entry per reading: MESSAGE plus RANGEFINDER_* fields (distance, spread, areas,
+// centroids, status, latency from the trigger to the LCD, pair skew, history id). To the
+// journal with fields, or as one line on stderr.
+void logReading(const appliance::Completed& reading,
+                const tl::expected<std::int64_t, appliance::SaveError>& saved, bool journal);
+
+// Asks logind to power off (org.freedesktop.login1.Manager.PowerOff, non-interactive);
+// the polkit rule in systemd/ lets the service's user do that and nothing more.
+class LogindPower final : public appliance::Power {
+public:
+    void powerOff() override;
+};
+
+} // namespace rangefinder::daemon
