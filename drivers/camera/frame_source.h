@@ -17,7 +17,7 @@ enum class PixelFormat { Bgr, Yuyv };
 struct Frame {
     cv::Mat image;                 // owns its pixels: valid after the source moves on
     PixelFormat format = PixelFormat::Bgr;
-    std::chrono::nanoseconds time; // CLOCK_MONOTONIC when the frame was captured
+    std::chrono::nanoseconds time{}; // CLOCK_MONOTONIC when the frame was captured
     std::uint32_t sequence = 0;    // the driver's sequence number (gaps are drops)
 };
 

@@ -1,0 +1,8 @@
+# Unit tests of the camera drivers, through the Sys seam with scripted V4L2 devices.
+add_library(rangefinder_fake_v4l2 STATIC fake_v4l2.cpp)
+target_include_directories(rangefinder_fake_v4l2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rangefinder_fake_v4l2
+    PUBLIC rangefinder_sys PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+
+rangefinder_add_gtest(v4l2_camera_test SOURCES v4l2_camera_test.cpp
+    LIBS rangefinder_camera rangefinder_fake_v4l2)
