@@ -39,6 +39,10 @@ tl::expected<cv::Mat, std::string> MjpegDecoder::decode(std::span<const std::uin
     int w = 0, h = 0, subsampling = 0, colorspace = 0;
     if (tjDecompressHeader3(tj, data, size, &w, &h, &subsampling, &colorspace) != 0)
         return tl::unexpected(std::string("bad JPEG header: ") + tjGetErrorStr2(tj));
+    // A header cut off before its frame marker "succeeds" with a 0x0 image.
+    if (w <= 0 || h <= 0)
+        return tl::unexpected(std::string("bad JPEG header: no frame size (") +
+                              std::to_string(jpeg.size()) + " bytes)");
     if (w != width || h != height)
         return tl::unexpected("JPEG is " + std::to_string(w) + "x" + std::to_string(h) +
                               ", the stream is " + std::to_string(width) + "x" +

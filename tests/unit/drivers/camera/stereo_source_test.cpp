@@ -1,0 +1,251 @@
+// StereoSource over scripted sources (and two replayed datasets): pairs, losses, timeouts.
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "drivers/camera/replay_camera.h"
+#include "drivers/camera/stereo_source.h"
+
+namespace rangefinder::drivers {
+namespace {
+
+using ::testing::HasSubstr;
+using namespace std::chrono_literals;
+
+// A FrameSource that hands out what the test scripts, from its capture thread.
+class ScriptedSource final : public FrameSource {
+public:
+    struct State {
+        std::mutex mutex;
+        std::deque<tl::expected<Frame, FrameError>> script;
+        bool openFails = false;
+        bool closed = false;
+        int opens = 0;
+    };
+    explicit ScriptedSource(std::string name, std::shared_ptr<State> state)
+        : name_(std::move(name)), state_(std::move(state)) {}
+
+    std::string name() const override { return name_; }
+    tl::expected<void, FrameError> open() override {
+        std::lock_guard lock(state_->mutex);
+        ++state_->opens;
+        if (state_->openFails)
+            return tl::unexpected(FrameError{FrameErrorKind::Lost, name_ + ": open: No such file"});
+        return {};
+    }
+    void close() override {
+        std::lock_guard lock(state_->mutex);
+        state_->closed = true;
+    }
+    tl::expected<Frame, FrameError> next(std::chrono::milliseconds timeout) override {
+        {
+            std::lock_guard lock(state_->mutex);
+            if (!state_->script.empty()) {
+                auto r = std::move(state_->script.front());
+                state_->script.pop_front();
+                return r;
+            }
+        }
+        std::this_thread::sleep_for(std::min<std::chrono::milliseconds>(timeout, 2ms));
+        return tl::unexpected(FrameError{FrameErrorKind::Timeout, name_ + ": timeout"});
+    }
+    bool streaming() const override { return true; }
+    FrameStats stats() const override { return {}; }
+
+private:
+    std::string name_;
+    std::shared_ptr<State> state_;
+};
+
+Frame at(std::chrono::nanoseconds t, std::uint32_t sequence) {
+    Frame f;
+    f.image = cv::Mat(2, 2, CV_8UC3, cv::Scalar::all(sequence));
+    f.time = t;
+    f.sequence = sequence;
+    return f;
+}
+
+tl::unexpected<FrameError> lost(const std::string& what) {
+    return tl::unexpected(FrameError{FrameErrorKind::Lost, what});
+}
+
+class AStereoSource : public ::testing::Test {
+protected:
+    std::shared_ptr<ScriptedSource::State> left = std::make_shared<ScriptedSource::State>();
+    std::shared_ptr<ScriptedSource::State> right = std::make_shared<ScriptedSource::State>();
+
+    std::unique_ptr<StereoSource> make() {
+        StereoSettings s;
+        s.captureTimeout = 5ms;
+        return std::make_unique<StereoSource>(std::make_unique<ScriptedSource>("L", left),
+                                              std::make_unique<ScriptedSource>("R", right), s);
+    }
+    static void script(ScriptedSource::State& st, tl::expected<Frame, FrameError> r) {
+        std::lock_guard lock(st.mutex);
+        st.script.push_back(std::move(r));
+    }
+    // The current monotonic time, so frames pass discard()'s cut-off.
+    static std::chrono::nanoseconds now() {
+        return std::chrono::steady_clock::now().time_since_epoch();
+    }
+};
+
+TEST_F(AStereoSource, PairsTheTwoCamerasFramesAndReportsTheSkew) {
+    auto stereo = make();
+    ASSERT_TRUE(stereo->start());
+    const auto t = now();
+    script(*left, at(t, 1));
+    script(*right, at(t + 4ms, 2));
+    auto pair = stereo->next(1s);
+    ASSERT_TRUE(pair) << pair.error().message;
+    EXPECT_EQ(pair->left.sequence, 1U);
+    EXPECT_EQ(pair->right.sequence, 2U);
+    EXPECT_EQ(pair->skew, -4ms);
+    EXPECT_EQ(stereo->stats().pairs, 1U);
+    EXPECT_EQ(stereo->stats().largestSkew, 4ms);
+}
+
+TEST_F(AStereoSource, SaysAtOnceWhichSideIsLostAndPairsAgainWhenItIsBack) {
+    auto stereo = make();
+    ASSERT_TRUE(stereo->start());
+    script(*right, lost("R: VIDIOC_DQBUF: No such device"));
+    const auto start = std::chrono::steady_clock::now();
+    auto r = stereo->next(5s);
+    ASSERT_FALSE(r);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, 2s) << "reported at once, not at timeout";
+    EXPECT_EQ(r.error().kind, FrameErrorKind::Lost);
+    EXPECT_EQ(r.error().side, Side::Right);
+    EXPECT_EQ(r.error().message, "R: VIDIOC_DQBUF: No such device");
+    EXPECT_TRUE(stereo->lost(Side::Right));
+    EXPECT_FALSE(stereo->lost(Side::Left));
+
+    // Still lost: the next call waits its timeout out, then says so again.
+    const auto again = std::chrono::steady_clock::now();
+    auto r2 = stereo->next(50ms);
+    ASSERT_FALSE(r2);
+    EXPECT_EQ(r2.error().kind, FrameErrorKind::Lost);
+    EXPECT_GE(std::chrono::steady_clock::now() - again, 45ms);
+
+    const auto t = now();
+    script(*left, at(t, 5));
+    script(*right, at(t + 1ms, 6));
+    auto pair = stereo->next(1s);
+    ASSERT_TRUE(pair) << pair.error().message;
+    EXPECT_FALSE(stereo->lost(Side::Right));
+}
+
+TEST_F(AStereoSource, SaysBothWhenBothAreLost) {
+    auto stereo = make();
+    ASSERT_TRUE(stereo->start());
+    script(*left, lost("L gone"));
+    script(*right, lost("R gone"));
+    // Each loss is reported once as it happens; once both are down, a call says both.
+    tl::expected<StereoFrame, StereoError> r;
+    for (int i = 0; i < 200; ++i) {
+        r = stereo->next(10ms);
+        if (!r && !r.error().side)
+            break;
+    }
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().kind, FrameErrorKind::Lost);
+    EXPECT_FALSE(r.error().side);
+    EXPECT_THAT(r.error().message, HasSubstr("L gone"));
+    EXPECT_THAT(r.error().message, HasSubstr("R gone"));
+}
+
+TEST_F(AStereoSource, TimesOutNamingTheSilentCamera) {
+    auto stereo = make();
+    ASSERT_TRUE(stereo->start());
+    script(*left, at(now(), 1));
+    auto r = stereo->next(50ms);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().kind, FrameErrorKind::Timeout);
+    EXPECT_EQ(r.error().side, Side::Right);
+    EXPECT_EQ(r.error().message, "no frame from the right camera (R)");
+}
+
+TEST_F(AStereoSource, ReportsASideThatDidNotOpenAndRetriesIt) {
+    right->openFails = true;
+    auto stereo = make();
+    auto started = stereo->start();
+    ASSERT_FALSE(started);
+    EXPECT_EQ(started.error().side, Side::Right);
+    EXPECT_TRUE(stereo->running());
+    EXPECT_TRUE(stereo->lost(Side::Right));
+    auto first = stereo->next(1s);
+    ASSERT_FALSE(first);
+    EXPECT_EQ(first.error().kind, FrameErrorKind::Lost);
+    EXPECT_EQ(first.error().side, Side::Right);
+    EXPECT_EQ(first.error().message, "R: open: No such file");
+    // The source's own next() reopens it (as V4l2Camera does); here it starts delivering.
+    const auto t = now();
+    script(*left, at(t, 1));
+    script(*right, at(t, 2));
+    auto pair = stereo->next(1s);
+    ASSERT_TRUE(pair) << pair.error().message;
+    EXPECT_FALSE(stereo->lost(Side::Right));
+}
+
+TEST_F(AStereoSource, DiscardsFramesTakenBeforeAPress) {
+    auto stereo = make();
+    ASSERT_TRUE(stereo->start());
+    const auto old = now();
+    script(*left, at(old, 1));
+    script(*right, at(old, 2));
+    std::this_thread::sleep_for(50ms); // captured and queued
+    stereo->discard();
+    const auto t = now();
+    script(*left, at(old + 1ms, 3)); // in flight at the press: older than it
+    script(*left, at(t + 1ms, 4));
+    script(*right, at(t + 2ms, 5));
+    auto pair = stereo->next(1s);
+    ASSERT_TRUE(pair) << pair.error().message;
+    EXPECT_EQ(pair->left.sequence, 4U);
+    EXPECT_EQ(pair->right.sequence, 5U);
+}
+
+TEST_F(AStereoSource, ClosesBothSourcesWhenStopped) {
+    auto stereo = make();
+    ASSERT_TRUE(stereo->start());
+    stereo->stop();
+    EXPECT_FALSE(stereo->running());
+    EXPECT_TRUE(left->closed);
+    EXPECT_TRUE(right->closed);
+    auto r = stereo->next(10ms);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().kind, FrameErrorKind::Failed);
+}
+
+TEST(AStereoSourceOfTwoReplayedDatasets, PairsFramesWithinHalfAFramePeriod) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(::testing::TempDir()) / "stereo_replay";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    cv::imwrite((dir / "l.png").string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(0, 0, 255)));
+    cv::imwrite((dir / "r.png").string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(255, 0, 0)));
+    std::ofstream(dir / "manifest.csv") << "left,right\nl.png,r.png\n";
+    ReplaySettings l, r;
+    l.dataset = r.dataset = dir;
+    r.side = Side::Right;
+    l.fps = r.fps = 50;
+    StereoSource stereo(std::make_unique<ReplayCamera>(l), std::make_unique<ReplayCamera>(r));
+    ASSERT_TRUE(stereo.start());
+    for (int i = 0; i < 5; ++i) {
+        auto pair = stereo.next(1s);
+        ASSERT_TRUE(pair) << pair.error().message;
+        EXPECT_LE(pair->skew < 0ns ? -pair->skew : pair->skew, 10ms);
+        EXPECT_EQ(pair->left.image.at<cv::Vec3b>(0, 0)[2], 255);
+        EXPECT_EQ(pair->right.image.at<cv::Vec3b>(0, 0)[0], 255);
+    }
+    stereo.stop();
+    fs::remove_all(dir);
+}
+
+} // namespace
+} // namespace rangefinder::drivers
