@@ -82,8 +82,9 @@ void writeText(std::ostream& out, const drivers::CameraInfo& c) {
 
 } // namespace
 
-int writeCameraList(Streams io, bool json, const std::vector<drivers::CameraInfo>& cameras) {
-    if (cameras.empty()) {
+int writeCameraList(Streams io, bool json, const std::vector<drivers::CameraInfo>& cameras,
+                    const std::vector<drivers::LibcameraInfo>& libcameras) {
+    if (cameras.empty() && libcameras.empty()) {
         (json ? io.err : io.out) << "no cameras found\n";
         return kMeasured;
     }
@@ -92,6 +93,12 @@ int writeCameraList(Streams io, bool json, const std::vector<drivers::CameraInfo
             io.out << cameraJson(c).dump() << "\n";
         else
             writeText(io.out, c);
+    }
+    for (const drivers::LibcameraInfo& c : libcameras) {
+        if (json)
+            io.out << Json{{"libcamera_id", c.id}, {"model", c.model}}.dump() << "\n";
+        else
+            io.out << "libcamera: " << c.id << (c.model.empty() ? "" : "  " + c.model) << "\n";
     }
     return kMeasured;
 }
@@ -105,7 +112,10 @@ void addListCamerasCommand(CLI::App& app, Action& action) {
                 "usb: port survive reboots and replugs, /dev/videoN may not.");
     cmd->callback([json, &action] {
         action = [json](Streams io) {
-            return writeCameraList(io, *json, drivers::listV4l2Cameras());
+            // libcamera also sees UVC cameras: those show up in both lists.
+            auto libcameras = drivers::listLibcameraCameras();
+            return writeCameraList(io, *json, drivers::listV4l2Cameras(),
+                                   libcameras.value_or(std::vector<drivers::LibcameraInfo>{}));
         };
     });
 }

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstring>
 #include <span>
-#include <thread>
 
 #include <fcntl.h>
 #include <linux/videodev2.h>
@@ -298,12 +297,12 @@ tl::expected<void, SysError> V4l2Camera::Session::startStreaming(unsigned count)
 }
 
 V4l2Camera::V4l2Camera(V4l2Settings settings, Sys& sys)
-    : settings_(std::move(settings)), sys_(sys) {}
+    : settings_(std::move(settings)), sys_(sys), reopen_(settings_.retryInterval) {}
 
 V4l2Camera::~V4l2Camera() = default;
 
 std::optional<StreamInfo> V4l2Camera::stream() const {
-    if (state_ != State::Streaming || !session_)
+    if (!reopen_.streaming() || !session_)
         return std::nullopt;
     return session_->info;
 }
@@ -311,41 +310,31 @@ std::optional<StreamInfo> V4l2Camera::stream() const {
 tl::expected<void, FrameError> V4l2Camera::open() {
     session_.reset();
     lastSequence_.reset();
-    lastAttempt_ = Clock::now();
     auto session = openSession();
     if (!session) {
-        state_ = State::Lost;
-        recovering_ = true;
-        lastError_ = session.error().message;
+        reopen_.lost(session.error().message);
         return tl::unexpected(session.error());
     }
     session_ = std::move(*session);
-    state_ = State::Streaming;
     const StreamInfo& info = session_->info;
     logger()->info("{}: streaming {} from {} ({}, {}) with {} buffers", settings_.device,
                    describe(info.format, info.width, info.height, info.fps), info.node, info.card,
                    info.bus, info.buffers);
-    if (recovering_) {
+    if (reopen_.opened()) {
         ++stats_.reopens;
         logger()->warn("{}: camera back after a loss", settings_.device);
     }
-    recovering_ = false;
-    lastError_.clear();
     return {};
 }
 
 void V4l2Camera::close() {
     session_.reset();
-    state_ = State::Closed;
-    recovering_ = false;
+    reopen_.closed();
 }
 
 FrameError V4l2Camera::lose(FrameError e) {
     session_.reset(); // every fd and mapping goes now, so the driver can be unloaded
-    state_ = State::Lost;
-    recovering_ = true;
-    lastError_ = e.message;
-    lastAttempt_ = Clock::now();
+    reopen_.lost(e.message);
     logger()->warn("{}: camera lost: {}", settings_.device, e.message);
     e.kind = FrameErrorKind::Lost;
     return e;
@@ -470,20 +459,8 @@ tl::expected<std::unique_ptr<V4l2Camera::Session>, FrameError> V4l2Camera::openS
 
 tl::expected<Frame, FrameError> V4l2Camera::next(std::chrono::milliseconds timeout) {
     const auto deadline = Clock::now() + timeout;
-    if (state_ == State::Closed)
-        return tl::unexpected(
-            error(FrameErrorKind::Failed, settings_.device + ": not open (call open() first)"));
-    if (state_ == State::Lost) {
-        const auto due = lastAttempt_ + settings_.retryInterval;
-        if (due > deadline) {
-            // Sleeping here keeps a caller that loops on next() from spinning while lost.
-            std::this_thread::sleep_until(deadline);
-            return tl::unexpected(error(FrameErrorKind::Lost, lastError_));
-        }
-        std::this_thread::sleep_until(due);
-        if (auto r = open(); !r)
-            return tl::unexpected(error(FrameErrorKind::Lost, r.error().message));
-    }
+    if (auto e = reopen_.ready(deadline, settings_.device, [this] { return open(); }))
+        return tl::unexpected(*e);
     return dequeue(deadline);
 }
 

@@ -12,6 +12,7 @@
 
 #include "drivers/camera/device_path.h"
 #include "drivers/camera/frame_source.h"
+#include "drivers/camera/reopener.h"
 #include "drivers/camera/v4l2_controls.h"
 #include "drivers/sys/sys.h"
 
@@ -77,14 +78,13 @@ public:
     tl::expected<void, FrameError> open() override;
     void close() override;
     tl::expected<Frame, FrameError> next(std::chrono::milliseconds timeout) override;
-    bool streaming() const override { return state_ == State::Streaming; }
+    bool streaming() const override { return reopen_.streaming(); }
     FrameStats stats() const override { return stats_; }
 
     // The negotiated stream; empty unless streaming.
     std::optional<StreamInfo> stream() const;
 
 private:
-    enum class State { Closed, Streaming, Lost };
     struct Session;
 
     tl::expected<std::unique_ptr<Session>, FrameError> openSession();
@@ -94,10 +94,7 @@ private:
     V4l2Settings settings_;
     Sys& sys_;
     std::unique_ptr<Session> session_;
-    State state_ = State::Closed;
-    bool recovering_ = false; // lost (or failed to open) since the last successful open
-    std::string lastError_;
-    std::chrono::steady_clock::time_point lastAttempt_{};
+    Reopener reopen_;
     std::optional<std::uint32_t> lastSequence_;
     FrameStats stats_;
 };

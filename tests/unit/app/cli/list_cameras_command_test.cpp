@@ -47,6 +47,14 @@ TEST(ListCameras, ShowsEachCamerasStableNamesDriverAndFormats) {
                          "  MJPG (Motion-JPEG, compressed): 1280x720 (30 fps)\n");
 }
 
+TEST(ListCameras, AddsTheCamerasLibcameraSees) {
+    std::ostringstream out, err;
+    ASSERT_EQ(
+        writeCameraList({out, err}, false, {}, {{"/base/soc/i2c0mux/i2c@1/imx219@10", "imx219"}}),
+        kMeasured);
+    EXPECT_EQ(out.str(), "libcamera: /base/soc/i2c0mux/i2c@1/imx219@10  imx219\n");
+}
+
 TEST(ListCameras, WritesOneJsonObjectPerCamera) {
     std::ostringstream out, err;
     auto second = webcam();

@@ -19,3 +19,5 @@ rangefinder_add_gtest(mjpeg_decoder_test SOURCES mjpeg_decoder_test.cpp
 rangefinder_add_gtest(frame_convert_test SOURCES frame_convert_test.cpp LIBS rangefinder_camera)
 rangefinder_add_gtest(camera_list_test SOURCES camera_list_test.cpp
     LIBS rangefinder_camera rangefinder_fake_v4l2)
+rangefinder_add_gtest(libcamera_camera_test SOURCES libcamera_camera_test.cpp
+    LIBS rangefinder_camera)

@@ -1,0 +1,44 @@
+// The retry timing of lost cameras.
+#include "drivers/camera/reopener.h"
+
+#include <thread>
+
+namespace rangefinder::drivers {
+
+bool Reopener::opened() {
+    state_ = State::Streaming;
+    lastError_.clear();
+    return std::exchange(recovering_, false);
+}
+
+void Reopener::lost(std::string message) {
+    state_ = State::Lost;
+    recovering_ = true;
+    lastError_ = std::move(message);
+    lastAttempt_ = std::chrono::steady_clock::now();
+}
+
+void Reopener::closed() {
+    state_ = State::Closed;
+    recovering_ = false;
+}
+
+std::optional<FrameError>
+Reopener::ready(std::chrono::steady_clock::time_point deadline, const std::string& name,
+                const std::function<tl::expected<void, FrameError>()>& reopen) {
+    if (state_ == State::Streaming)
+        return std::nullopt;
+    if (state_ == State::Closed)
+        return FrameError{FrameErrorKind::Failed, name + ": not open (call open() first)"};
+    const auto due = lastAttempt_ + interval_;
+    if (due > deadline) {
+        std::this_thread::sleep_until(deadline);
+        return FrameError{FrameErrorKind::Lost, lastError_};
+    }
+    std::this_thread::sleep_until(due);
+    if (auto r = reopen(); !r)
+        return FrameError{FrameErrorKind::Lost, r.error().message};
+    return std::nullopt;
+}
+
+} // namespace rangefinder::drivers
