@@ -11,7 +11,9 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRANGEFINDER_SANITIZE=ON
+# The sanitizer build is also the build without libcamera, so both configurations are built.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRANGEFINDER_SANITIZE=ON \
+    -DRANGEFINDER_WITH_LIBCAMERA=OFF
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" -L unit
