@@ -2,16 +2,17 @@
 add_library(rangefinder_fake_v4l2 STATIC fake_v4l2.cpp)
 target_include_directories(rangefinder_fake_v4l2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rangefinder_fake_v4l2
-    PUBLIC rangefinder_sys PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+    PUBLIC rangefinder_sys GTest::gtest PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 
 rangefinder_add_gtest(v4l2_camera_test SOURCES v4l2_camera_test.cpp
     LIBS rangefinder_camera rangefinder_fake_v4l2)
 rangefinder_add_gtest(replay_camera_test SOURCES replay_camera_test.cpp
-    LIBS rangefinder_camera opencv_imgcodecs)
+    LIBS rangefinder_camera rangefinder_fake_v4l2 opencv_imgcodecs)
 rangefinder_add_gtest(frame_pairer_test SOURCES frame_pairer_test.cpp LIBS rangefinder_camera)
 rangefinder_add_gtest(stereo_source_test SOURCES stereo_source_test.cpp
-    LIBS rangefinder_camera opencv_imgcodecs)
-rangefinder_add_gtest(device_path_test SOURCES device_path_test.cpp LIBS rangefinder_camera)
+    LIBS rangefinder_camera rangefinder_fake_v4l2 opencv_imgcodecs)
+rangefinder_add_gtest(device_path_test SOURCES device_path_test.cpp
+    LIBS rangefinder_camera rangefinder_fake_v4l2)
 rangefinder_add_gtest(v4l2_controls_test SOURCES v4l2_controls_test.cpp
     LIBS rangefinder_camera rangefinder_fake_v4l2)
 rangefinder_add_gtest(mjpeg_decoder_test SOURCES mjpeg_decoder_test.cpp

@@ -16,7 +16,7 @@ using ::testing::ElementsAre;
 
 class TheCameraList : public ::testing::Test {
 protected:
-    fs::path root = fs::path(::testing::TempDir()) / "camera_list_test";
+    fs::path root = testing::testFolder();
     DevicePaths paths{root / "dev", root / "sys"};
     testing::FakeV4l2 sys;
 
@@ -25,7 +25,6 @@ protected:
         return sys.add((paths.dev / name).string());
     }
     void SetUp() override {
-        fs::remove_all(root);
         fs::create_directories(paths.dev / "v4l" / "by-id");
         const fs::path usb = paths.sys / "devices/pci0000:00/0000:00:14.0/usb1/1-1/1-1.2/1-1.2:1.0";
         fs::create_directories(usb);

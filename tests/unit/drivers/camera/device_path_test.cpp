@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "drivers/camera/device_path.h"
+#include "fake_v4l2.h"
 
 namespace rangefinder::drivers {
 namespace {
@@ -17,7 +18,7 @@ using ::testing::HasSubstr;
 // 1-1.3 behind a hub, and a platform device with no USB port.
 class DeviceNames : public ::testing::Test {
 protected:
-    fs::path root = fs::path(::testing::TempDir()) / "device_path_test";
+    fs::path root = testing::testFolder();
     DevicePaths paths{root / "dev", root / "sys"};
 
     void node(const std::string& name, const std::string& device, int index) {
@@ -30,7 +31,6 @@ protected:
         std::ofstream(entry / "index") << index << "\n";
     }
     void SetUp() override {
-        fs::remove_all(root);
         fs::create_directories(paths.dev / "v4l" / "by-id");
         fs::create_directories(paths.dev / "v4l" / "by-path");
         const std::string hub = "pci0000:00/0000:00:14.0/usb1/1-1/";

@@ -5,9 +5,11 @@
 #include <cerrno>
 #include <cstring>
 
+#include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sys/mman.h>
+#include <unistd.h>
 
 namespace rangefinder::drivers::testing {
 namespace {
@@ -552,6 +554,16 @@ ssize_t FakeV4l2::read(int, void*, std::size_t) {
 }
 ssize_t FakeV4l2::write(int, const void*, std::size_t) {
     return fail(EINVAL);
+}
+
+std::filesystem::path testFolder() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    const std::string name = std::string(info ? info->test_suite_name() : "test") + "." +
+                             (info ? info->name() : "none") + "." + std::to_string(::getpid());
+    const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
 }
 
 std::vector<std::uint8_t> yuyvBytes(int width, int height, std::uint8_t luma) {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -134,6 +135,9 @@ private:
     std::map<void*, std::pair<FakeDevice*, std::size_t>> maps_; // addr -> device, index
     int nextFd_ = 100;
 };
+
+// A fresh folder for the running test, unique across the processes ctest runs in parallel.
+std::filesystem::path testFolder();
 
 // 640x480 (or w x h) YUYV bytes of a uniform colour.
 std::vector<std::uint8_t> yuyvBytes(int width, int height, std::uint8_t luma);

@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "drivers/camera/replay_camera.h"
+#include "fake_v4l2.h"
 
 namespace rangefinder::drivers {
 namespace {
@@ -19,10 +20,9 @@ using namespace std::chrono_literals;
 // Three pairs; left frame i is filled with grey 10*(i+1), right with 100+10*(i+1).
 class AReplayCamera : public ::testing::Test {
 protected:
-    fs::path dir = fs::path(::testing::TempDir()) / "replay_camera_test";
+    fs::path dir = testing::testFolder();
 
     void SetUp() override {
-        fs::remove_all(dir);
         fs::create_directories(dir / "img");
         std::ofstream manifest(dir / "manifest.csv");
         manifest << "left,right,actual_cm\n";

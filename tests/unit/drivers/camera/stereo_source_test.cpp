@@ -11,6 +11,7 @@
 
 #include "drivers/camera/replay_camera.h"
 #include "drivers/camera/stereo_source.h"
+#include "fake_v4l2.h"
 
 namespace rangefinder::drivers {
 namespace {
@@ -224,9 +225,7 @@ TEST_F(AStereoSource, ClosesBothSourcesWhenStopped) {
 
 TEST(AStereoSourceOfTwoReplayedDatasets, PairsFramesWithinHalfAFramePeriod) {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::path(::testing::TempDir()) / "stereo_replay";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = testing::testFolder();
     cv::imwrite((dir / "l.png").string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(0, 0, 255)));
     cv::imwrite((dir / "r.png").string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(255, 0, 0)));
     std::ofstream(dir / "manifest.csv") << "left,right\nl.png,r.png\n";

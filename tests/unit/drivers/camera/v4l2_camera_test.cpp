@@ -532,8 +532,7 @@ TEST_F(AnUnpluggedCamera, RetriesAtMostOncePerRetryInterval) {
 
 TEST_F(AnUnpluggedCamera, IsFoundAgainByItsStableNameUnderANewNodeNumber) {
     namespace fs = std::filesystem;
-    const fs::path root = fs::path(::testing::TempDir()) / "v4l2_camera_replug";
-    fs::remove_all(root);
+    const fs::path root = testing::testFolder();
     fs::create_directories(root / "v4l" / "by-id");
     std::ofstream(root / "video0").put('\0');
     std::ofstream(root / "video2").put('\0');
