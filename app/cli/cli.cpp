@@ -22,6 +22,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addMeasureCommand(app, action);
     addConfigCommand(app, action);
     addPressCommand(app, action);
+    addListCamerasCommand(app, action);
 
     try {
         app.parse(argc, argv);

@@ -27,5 +27,6 @@ void addConfigCommand(CLI::App& app, Action& action);
 // The settings named by a --config option: the file, or the defaults when none is given.
 tl::expected<config::Config, std::string> loadConfigOption(const std::string& path);
 void addPressCommand(CLI::App& app, Action& action);
+void addListCamerasCommand(CLI::App& app, Action& action);
 
 } // namespace rangefinder::cli

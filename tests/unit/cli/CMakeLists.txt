@@ -11,3 +11,5 @@ add_test(NAME cli_binary_out_of_range_exits_1
          COMMAND sh -c "$<TARGET_FILE:rangefinder> solve --area 29167.1 --json; test $? -eq 1")
 set_tests_properties(cli_binary_out_of_range_exits_1 PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION [["distance_cm":21\.91[0-9]*,"status":"out_of_range"]])
+rangefinder_add_gtest(list_cameras_command_test SOURCES list_cameras_command_test.cpp
+    LIBS rangefinder_cli nlohmann_json::nlohmann_json)
