@@ -1,0 +1,436 @@
+// Tests of the history store: schema, append and queries, config dedup, concurrent readers,
+// a full disk, damaged and foreign files, and moving a corrupt file aside.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include "app/history/history.h"
+#include "app/history/sha256.h"
+#include "tests/unit/support/temp_dir.h"
+
+namespace rangefinder::history {
+namespace {
+
+using ::testing::HasSubstr;
+using Kind = HistoryError::Kind;
+
+constexpr std::int64_t k10am = 1797242400000; // 2026-12-14T10:00:00Z
+constexpr const char* kConfig = "[ranging]\nbaseline_mm = 80\n";
+
+HistoryRecord reading(std::int64_t unixMs, std::string config = kConfig) {
+    HistoryRecord r;
+    r.unixMs = unixMs;
+    r.status = "ok";
+    r.distanceCm = 32.58;
+    r.stddevCm = 0.41;
+    r.stderrCm = 0.13;
+    r.pairs = 10;
+    r.measured = 9;
+    r.left = {13466.0, 320.5, 240.25};
+    r.right = {13380.5, 301.0, 241.0};
+    r.model = "area_cubic";
+    r.latencyMs = 42.5;
+    r.skewMs = 3.25;
+    r.config = std::move(config);
+    return r;
+}
+
+// A raw SQLite connection of the test's own, beside the store's.
+struct RawDb {
+    explicit RawDb(const std::filesystem::path& path, int flags = SQLITE_OPEN_READWRITE) {
+        sqlite3* raw = nullptr;
+        sqlite3_open_v2(path.c_str(), &raw, flags, nullptr);
+        db.reset(raw);
+        sqlite3_busy_timeout(raw, 2000);
+    }
+    std::int64_t integer(const char* sql) const {
+        sqlite3_stmt* raw = nullptr;
+        EXPECT_EQ(sqlite3_prepare_v2(db.get(), sql, -1, &raw, nullptr), SQLITE_OK) << sql;
+        StmtHandle stmt(raw);
+        EXPECT_EQ(sqlite3_step(raw), SQLITE_ROW) << sqlite3_errmsg(db.get());
+        return sqlite3_column_int64(raw, 0);
+    }
+    std::string text(const char* sql) const {
+        sqlite3_stmt* raw = nullptr;
+        EXPECT_EQ(sqlite3_prepare_v2(db.get(), sql, -1, &raw, nullptr), SQLITE_OK) << sql;
+        StmtHandle stmt(raw);
+        EXPECT_EQ(sqlite3_step(raw), SQLITE_ROW) << sqlite3_errmsg(db.get());
+        return reinterpret_cast<const char*>(sqlite3_column_text(raw, 0));
+    }
+    int exec(const char* sql) const {
+        return sqlite3_exec(db.get(), sql, nullptr, nullptr, nullptr);
+    }
+    DbHandle db;
+};
+
+std::string readBytes(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class AHistory : public ::testing::Test {
+protected:
+    History openStore(const HistoryOptions& options = {}) {
+        auto h = History::open(path_, options);
+        EXPECT_TRUE(h) << h.error().message;
+        return std::move(*h);
+    }
+    std::int64_t append(History& h, const HistoryRecord& r) {
+        auto id = h.append(r);
+        EXPECT_TRUE(id) << id.error().message;
+        return id.value_or(-1);
+    }
+
+    // A history with rows whose pages after the first (the header and schema) are junk.
+    void writeDamagedDatabase() {
+        {
+            History h = openStore();
+            for (int i = 0; i < 100; ++i)
+                append(h, reading(k10am + i));
+        } // closed: checkpointed into the main file, the WAL removed
+        const auto size = std::filesystem::file_size(path_);
+        ASSERT_GT(size, 2 * 4096u);
+        std::fstream f(path_, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(4096);
+        const std::string junk(size - 4096, '\x5a');
+        f.write(junk.data(), static_cast<std::streamsize>(junk.size()));
+    }
+
+    test::TempDir dir_;
+    std::filesystem::path path_ = dir_ / "history.db";
+};
+
+// ---- schema ----------------------------------------------------------------------------
+
+TEST_F(AHistory, CreatesItsSchemaInWalModeOnFirstOpen) {
+    History h = openStore();
+    EXPECT_EQ(h.schemaVersion(), kSchemaVersion);
+    EXPECT_EQ(h.count().value(), 0);
+    RawDb raw(path_);
+    EXPECT_EQ(raw.integer("PRAGMA user_version"), kSchemaVersion);
+    EXPECT_EQ(raw.text("PRAGMA journal_mode"), "wal");
+    EXPECT_EQ(raw.integer("SELECT count(*) FROM sqlite_schema WHERE name IN "
+                          "('readings', 'configs', 'readings_by_time')"),
+              3);
+}
+
+TEST_F(AHistory, KeepsItsRowsAndSchemaWhenOpenedAgain) {
+    {
+        History h = openStore();
+        append(h, reading(k10am));
+    }
+    History again = openStore();
+    EXPECT_EQ(again.schemaVersion(), kSchemaVersion);
+    EXPECT_EQ(again.count().value(), 1);
+}
+
+// ---- append and queries ----------------------------------------------------------------
+
+TEST_F(AHistory, GivesBackEveryFieldOfAnAppendedReading) {
+    History h = openStore();
+    const HistoryRecord r = reading(k10am + 123);
+    const std::int64_t id = append(h, r);
+    const auto found = h.find(id);
+    ASSERT_TRUE(found && *found);
+    const HistoryEntry& e = **found;
+    EXPECT_EQ(e.id, id);
+    EXPECT_EQ(e.timeUtc, "2026-12-14T10:00:00.123Z");
+    EXPECT_EQ(e.configSha256, sha256Hex(kConfig));
+    EXPECT_EQ(e.record.unixMs, r.unixMs);
+    EXPECT_EQ(e.record.status, "ok");
+    EXPECT_EQ(e.record.distanceCm, 32.58);
+    EXPECT_EQ(e.record.stddevCm, 0.41);
+    EXPECT_EQ(e.record.stderrCm, 0.13);
+    EXPECT_EQ(e.record.pairs, 10);
+    EXPECT_EQ(e.record.measured, 9);
+    EXPECT_EQ(e.record.left.area, 13466.0);
+    EXPECT_EQ(e.record.left.cx, 320.5);
+    EXPECT_EQ(e.record.left.cy, 240.25);
+    EXPECT_EQ(e.record.right.area, 13380.5);
+    EXPECT_EQ(e.record.right.cx, 301.0);
+    EXPECT_EQ(e.record.right.cy, 241.0);
+    EXPECT_EQ(e.record.model, "area_cubic");
+    EXPECT_EQ(e.record.latencyMs, 42.5);
+    EXPECT_EQ(e.record.skewMs, 3.25);
+    EXPECT_EQ(e.record.config, kConfig);
+}
+
+TEST_F(AHistory, StoresMissingAndNonFiniteNumbersAsNull) {
+    History h = openStore();
+    HistoryRecord r = reading(k10am);
+    r.status = "no_target";
+    r.distanceCm.reset();
+    r.stddevCm = std::nan("");
+    r.measured = 0;
+    r.left = {};
+    r.skewMs.reset();
+    const auto e = h.find(append(h, r)).value().value();
+    EXPECT_EQ(e.record.status, "no_target");
+    EXPECT_FALSE(e.record.distanceCm);
+    EXPECT_FALSE(e.record.stddevCm);
+    EXPECT_FALSE(e.record.left.area);
+    EXPECT_FALSE(e.record.left.cx);
+    EXPECT_FALSE(e.record.skewMs);
+    EXPECT_TRUE(e.record.right.area);
+}
+
+TEST_F(AHistory, ListsNewestFirstByTimeNotByInsertion) {
+    History h = openStore();
+    const auto middle = append(h, reading(k10am));
+    const auto newest = append(h, reading(k10am + 5000));
+    const auto oldest = append(h, reading(k10am - 5000));
+    const auto all = h.list(std::nullopt, 100).value();
+    ASSERT_EQ(all.size(), 3u);
+    EXPECT_EQ(all[0].id, newest);
+    EXPECT_EQ(all[1].id, middle);
+    EXPECT_EQ(all[2].id, oldest);
+}
+
+TEST_F(AHistory, ListsOnlyReadingsAtOrAfterTheSinceTime) {
+    History h = openStore();
+    append(h, reading(k10am - 1));
+    const auto atSince = append(h, reading(k10am));
+    const auto after = append(h, reading(k10am + 1));
+    const auto since = h.list(k10am, 100).value();
+    ASSERT_EQ(since.size(), 2u);
+    EXPECT_EQ(since[0].id, after);
+    EXPECT_EQ(since[1].id, atSince);
+}
+
+TEST_F(AHistory, ListsAtMostTheLimitNewestFirst) {
+    History h = openStore();
+    for (int i = 0; i < 5; ++i)
+        append(h, reading(k10am + i));
+    const auto two = h.list(std::nullopt, 2).value();
+    ASSERT_EQ(two.size(), 2u);
+    EXPECT_EQ(two[0].record.unixMs, k10am + 4);
+    EXPECT_EQ(two[1].record.unixMs, k10am + 3);
+    EXPECT_EQ(h.list(std::nullopt, 0).value().size(), 0u);
+    EXPECT_EQ(h.list(std::nullopt, SIZE_MAX).value().size(), 5u);
+    EXPECT_EQ(h.count().value(), 5);
+}
+
+TEST_F(AHistory, FindsNothingForAnUnknownId) {
+    History h = openStore();
+    EXPECT_FALSE(h.find(42).value());
+}
+
+TEST_F(AHistory, StoresEachDistinctConfigTextOnce) {
+    History h = openStore();
+    const std::string other = "[ranging]\nbaseline_mm = 81\n";
+    append(h, reading(k10am, kConfig));
+    append(h, reading(k10am + 1, other));
+    append(h, reading(k10am + 2, kConfig));
+    append(h, reading(k10am + 3, kConfig));
+    RawDb raw(path_);
+    EXPECT_EQ(raw.integer("SELECT count(*) FROM configs"), 2);
+    EXPECT_EQ(raw.integer("SELECT count(DISTINCT config_id) FROM readings"), 2);
+    const auto all = h.list(std::nullopt, 10).value();
+    EXPECT_EQ(all[0].configSha256, sha256Hex(kConfig));
+    EXPECT_EQ(all[2].record.config, other);
+    EXPECT_EQ(all[2].configSha256, sha256Hex(other));
+}
+
+TEST_F(AHistory, RefusesAReadingThatMeasuredMorePairsThanItLookedAtAndGoesOn) {
+    History h = openStore();
+    HistoryRecord bad = reading(k10am);
+    bad.measured = bad.pairs + 1;
+    const auto id = h.append(bad);
+    ASSERT_FALSE(id);
+    EXPECT_EQ(id.error().kind, Kind::Invalid);
+    EXPECT_THAT(id.error().message, HasSubstr(path_.string()));
+    EXPECT_EQ(h.count().value(), 0);
+    append(h, reading(k10am));
+    EXPECT_EQ(h.count().value(), 1);
+}
+
+// ---- readers beside the writer ---------------------------------------------------------
+
+TEST_F(AHistory, LetsAReadOnlyConnectionSeeCommittedRowsWhileAWriterHoldsIt) {
+    History writer = openStore();
+    append(writer, reading(k10am));
+    append(writer, reading(k10am + 1));
+    auto reader = History::openReadOnly(path_);
+    ASSERT_TRUE(reader) << reader.error().message;
+    EXPECT_EQ(reader->count().value(), 2);
+
+    // A third connection holds the write lock with an uncommitted row: the reader is not
+    // blocked and does not see it.
+    RawDb other(path_);
+    ASSERT_EQ(other.exec("BEGIN IMMEDIATE; INSERT INTO readings(time_utc, unix_ms, status, "
+                         "pairs, measured, model, config_id) SELECT time_utc, unix_ms + 9, "
+                         "status, pairs, measured, model, config_id FROM readings LIMIT 1"),
+              SQLITE_OK);
+    EXPECT_EQ(reader->count().value(), 2);
+    EXPECT_EQ(reader->list(std::nullopt, 10).value().size(), 2u);
+    ASSERT_EQ(other.exec("COMMIT"), SQLITE_OK);
+    EXPECT_EQ(reader->count().value(), 3);
+
+    append(writer, reading(k10am + 2));
+    EXPECT_EQ(reader->count().value(), 4);
+}
+
+TEST_F(AHistory, RefusesToAppendThroughAReadOnlyConnection) {
+    { openStore(); }
+    auto reader = History::openReadOnly(path_);
+    ASSERT_TRUE(reader);
+    const auto id = reader->append(reading(k10am));
+    ASSERT_FALSE(id);
+    EXPECT_EQ(id.error().kind, Kind::ReadOnly);
+}
+
+// ---- a full disk -----------------------------------------------------------------------
+
+TEST_F(AHistory, ReportsFullKeepsCommittedRowsAndAppendsAgainOnceThereIsSpace) {
+    History h = openStore({.busyTimeoutMs = 1000, .maxBytes = 64 * 1024});
+    std::vector<std::int64_t> saved;
+    tl::expected<std::int64_t, HistoryError> id;
+    for (int i = 0; i < 100000 && (id = h.append(reading(k10am + i))); ++i)
+        saved.push_back(*id);
+    ASSERT_FALSE(id) << "never filled up";
+    ASSERT_GT(saved.size(), 10u);
+    EXPECT_EQ(id.error().kind, Kind::Full);
+    EXPECT_THAT(id.error().message, HasSubstr(path_.string()));
+    EXPECT_THAT(id.error().message, HasSubstr("SQLITE_FULL"));
+
+    // A new config text needs a row in configs too; that fails as a whole, not half-stored.
+    const auto withNewConfig = h.append(reading(k10am, std::string(20000, 'x')));
+    ASSERT_FALSE(withNewConfig);
+    EXPECT_EQ(withNewConfig.error().kind, Kind::Full);
+
+    EXPECT_EQ(h.count().value(), static_cast<std::int64_t>(saved.size()));
+    for (std::int64_t s : {saved.front(), saved[saved.size() / 2], saved.back()})
+        EXPECT_TRUE(h.find(s).value()) << s;
+    EXPECT_TRUE(h.integrityCheck()) << h.integrityCheck().error().message;
+    EXPECT_EQ(RawDb(path_).integer("SELECT count(*) FROM configs"), 1);
+
+    ASSERT_TRUE(h.setMaxBytes(std::nullopt));
+    const auto retried = h.append(reading(k10am, std::string(20000, 'x')));
+    ASSERT_TRUE(retried) << retried.error().message;
+    EXPECT_GT(*retried, saved.back());
+    EXPECT_EQ(h.count().value(), static_cast<std::int64_t>(saved.size()) + 1);
+    EXPECT_TRUE(h.integrityCheck());
+}
+
+// ---- damaged, foreign and missing files ------------------------------------------------
+
+TEST_F(AHistory, SaysAFileThatIsNotADatabaseIsCorruptAndNamesIt) {
+    std::string garbage;
+    for (int i = 0; i < 200; ++i)
+        garbage += "this is not a database ";
+    dir_.write("history.db", garbage);
+    for (const auto& opened : {History::open(path_), History::openReadOnly(path_)}) {
+        ASSERT_FALSE(opened);
+        EXPECT_EQ(opened.error().kind, Kind::Corrupt);
+        EXPECT_THAT(opened.error().message, HasSubstr(path_.string()));
+    }
+    EXPECT_EQ(readBytes(path_), garbage) << "a failed open must not touch the file";
+}
+
+TEST_F(AHistory, FindsDamagedPagesWithTheIntegrityCheck) {
+    writeDamagedDatabase();
+    auto h = History::open(path_);
+    ASSERT_TRUE(h) << h.error().message;
+    const auto check = h->integrityCheck();
+    ASSERT_FALSE(check);
+    EXPECT_EQ(check.error().kind, Kind::Corrupt);
+    EXPECT_THAT(check.error().message, HasSubstr("integrity check failed"));
+}
+
+TEST_F(AHistory, MovesACorruptFileAsideWithItsWalAndStartsAFreshOne) {
+    const std::string garbage(8192, '\x17');
+    dir_.write("history.db", garbage);
+    dir_.write("history.db-wal", "stale wal");
+    const auto recovered = openRecovering(path_, k10am);
+    ASSERT_TRUE(recovered) << recovered.error().message;
+    const std::filesystem::path aside = dir_ / "history.db.corrupt-20261214T100000Z";
+    EXPECT_EQ(recovered->movedAside, aside);
+    ASSERT_TRUE(recovered->reason);
+    EXPECT_EQ(recovered->reason->kind, Kind::Corrupt);
+    EXPECT_EQ(readBytes(aside), garbage);
+    EXPECT_EQ(readBytes(aside.string() + "-wal"), "stale wal");
+    EXPECT_EQ(recovered->history.count().value(), 0);
+    EXPECT_TRUE(recovered->history.integrityCheck());
+}
+
+TEST_F(AHistory, MovesADamagedDatabaseAsideWhenAskedToCheckIt) {
+    writeDamagedDatabase();
+    auto recovered = openRecovering(path_, k10am, true);
+    ASSERT_TRUE(recovered) << recovered.error().message;
+    EXPECT_TRUE(recovered->movedAside);
+    EXPECT_EQ(recovered->history.count().value(), 0);
+    append(recovered->history, reading(k10am));
+}
+
+TEST_F(AHistory, OpensAHealthyFileWithoutMovingIt) {
+    {
+        History h = openStore();
+        append(h, reading(k10am));
+    }
+    auto recovered = openRecovering(path_, k10am, true);
+    ASSERT_TRUE(recovered);
+    EXPECT_FALSE(recovered->movedAside);
+    EXPECT_EQ(recovered->history.count().value(), 1);
+}
+
+TEST_F(AHistory, NumbersASecondMoveInTheSameSecond) {
+    dir_.write("history.db", std::string(4096, '\x01'));
+    const auto first = moveAside(path_, k10am);
+    dir_.write("history.db", std::string(4096, '\x02'));
+    const auto second = moveAside(path_, k10am);
+    ASSERT_TRUE(first && second);
+    EXPECT_NE(*first, *second);
+    EXPECT_EQ(second->filename(), "history.db.corrupt-20261214T100000Z-1");
+}
+
+TEST_F(AHistory, LeavesADatabaseOfSomethingElseAlone) {
+    {
+        RawDb other(path_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+        ASSERT_EQ(other.exec("CREATE TABLE photos(id INTEGER PRIMARY KEY)"), SQLITE_OK);
+    }
+    const auto opened = History::open(path_);
+    ASSERT_FALSE(opened);
+    EXPECT_EQ(opened.error().kind, Kind::Schema);
+    EXPECT_EQ(RawDb(path_).integer("PRAGMA user_version"), 0);
+}
+
+TEST_F(AHistory, RefusesASchemaNewerThanItKnows) {
+    { openStore(); }
+    ASSERT_EQ(RawDb(path_).exec("PRAGMA user_version = 99"), SQLITE_OK);
+    for (const auto& opened : {History::open(path_), History::openReadOnly(path_)}) {
+        ASSERT_FALSE(opened);
+        EXPECT_EQ(opened.error().kind, Kind::Schema);
+        EXPECT_THAT(opened.error().message, HasSubstr("99"));
+    }
+}
+
+TEST_F(AHistory, SaysAMissingFileOrFolderIsMissing) {
+    const auto reader = History::openReadOnly(path_);
+    ASSERT_FALSE(reader);
+    EXPECT_EQ(reader.error().kind, Kind::Missing);
+    EXPECT_THAT(reader.error().message, HasSubstr(path_.string()));
+    EXPECT_FALSE(std::filesystem::exists(path_)) << "a reader must not create the file";
+
+    const auto writer = History::open(dir_ / "no" / "such" / "history.db");
+    ASSERT_FALSE(writer);
+    EXPECT_EQ(writer.error().kind, Kind::Missing);
+}
+
+// ---- where it lives --------------------------------------------------------------------
+
+TEST(TheDefaultHistoryPath, FollowsSystemdsStateDirectory) {
+    ::setenv("STATE_DIRECTORY", "/var/lib/rangefinder:/var/lib/other", 1);
+    EXPECT_EQ(defaultPath(), "/var/lib/rangefinder/history.db");
+    ::setenv("STATE_DIRECTORY", "/srv/state", 1);
+    EXPECT_EQ(defaultPath(), "/srv/state/history.db");
+    ::unsetenv("STATE_DIRECTORY");
+    EXPECT_EQ(defaultPath(), kDefaultPath);
+}
+
+} // namespace
+} // namespace rangefinder::history
