@@ -1,5 +1,7 @@
 # The `rangefinder` command: a thin main over a library of subcommands (tested in-process).
 add_library(rangefinder_cli cli.cpp output.cpp solve_command.cpp measure_command.cpp)
+target_sources(rangefinder_cli PRIVATE history_command.cpp)
+target_link_libraries(rangefinder_cli PRIVATE rangefinder_history)
 target_include_directories(rangefinder_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_cli
     PUBLIC rangefinder_ranging rangefinder_vision rangefinder_camera

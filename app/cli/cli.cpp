@@ -19,6 +19,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     Action action;
     addSolveCommand(app, action);
     addMeasureCommand(app, action);
+    addHistoryCommand(app, action);
 
     try {
         app.parse(argc, argv);

@@ -19,5 +19,6 @@ using Action = std::function<int(Streams)>;
 // Each adds its subcommand to `app` and sets `action` when that subcommand is chosen.
 void addSolveCommand(CLI::App& app, Action& action);
 void addMeasureCommand(CLI::App& app, Action& action);
+void addHistoryCommand(CLI::App& app, Action& action);
 
 } // namespace rangefinder::cli

@@ -1,7 +1,8 @@
 # Tests of the `rangefinder` command: in-process runs of every subcommand and bad input, and
 # the real binary against the contract.
-rangefinder_add_gtest(cli_test SOURCES cli_test.cpp
-    LIBS rangefinder_cli rangefinder_test_support opencv_imgcodecs nlohmann_json::nlohmann_json)
+rangefinder_add_gtest(cli_test SOURCES cli_test.cpp history_command_test.cpp
+    LIBS rangefinder_cli rangefinder_test_support opencv_imgcodecs nlohmann_json::nlohmann_json
+         rangefinder_history)
 
 add_test(NAME cli_binary_solve_contract
          COMMAND rangefinder solve --area 13466.3 --json)

@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/cli/cli.h"
+#include "tests/unit/cli/run_cli.h"
 #include "tests/unit/support/synth.h"
 #include "tests/unit/support/temp_dir.h"
 
@@ -20,29 +21,6 @@ namespace {
 
 using ::testing::HasSubstr;
 using Json = nlohmann::ordered_json;
-
-struct Outcome {
-    int code;
-    std::string out, err;
-};
-
-Outcome rangefinder(std::vector<std::string> args) {
-    args.insert(args.begin(), "rangefinder");
-    std::vector<const char*> argv;
-    for (const auto& a : args)
-        argv.push_back(a.c_str());
-    std::ostringstream out, err;
-    const int code = run(static_cast<int>(argv.size()), argv.data(), out, err);
-    return {code, out.str(), err.str()};
-}
-
-std::vector<Json> jsonLines(const std::string& text) {
-    std::vector<Json> lines;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);)
-        lines.push_back(Json::parse(line));
-    return lines;
-}
 
 // A frame with a ruby disc of drawn radius `r` at (x, y), written as PNG.
 std::filesystem::path discFrame(const test::TempDir& dir, const std::string& name, double x,

@@ -11,6 +11,7 @@
 
 #include "app/history/history.h"
 #include "app/history/sha256.h"
+#include "tests/unit/history/sample_record.h"
 #include "tests/unit/support/temp_dir.h"
 
 namespace rangefinder::history {
@@ -20,24 +21,10 @@ using ::testing::HasSubstr;
 using Kind = HistoryError::Kind;
 
 constexpr std::int64_t k10am = 1797242400000; // 2026-12-14T10:00:00Z
-constexpr const char* kConfig = "[ranging]\nbaseline_mm = 80\n";
+constexpr const char* kConfig = test::kSampleConfig;
 
 HistoryRecord reading(std::int64_t unixMs, std::string config = kConfig) {
-    HistoryRecord r;
-    r.unixMs = unixMs;
-    r.status = "ok";
-    r.distanceCm = 32.58;
-    r.stddevCm = 0.41;
-    r.stderrCm = 0.13;
-    r.pairs = 10;
-    r.measured = 9;
-    r.left = {13466.0, 320.5, 240.25};
-    r.right = {13380.5, 301.0, 241.0};
-    r.model = "area_cubic";
-    r.latencyMs = 42.5;
-    r.skewMs = 3.25;
-    r.config = std::move(config);
-    return r;
+    return test::sampleRecord(unixMs, 32.58, std::move(config));
 }
 
 // A raw SQLite connection of the test's own, beside the store's.
@@ -101,7 +88,7 @@ protected:
         f.write(junk.data(), static_cast<std::streamsize>(junk.size()));
     }
 
-    test::TempDir dir_;
+    rangefinder::test::TempDir dir_;
     std::filesystem::path path_ = dir_ / "history.db";
 };
 
@@ -144,8 +131,8 @@ TEST_F(AHistory, GivesBackEveryFieldOfAnAppendedReading) {
     EXPECT_EQ(e.record.unixMs, r.unixMs);
     EXPECT_EQ(e.record.status, "ok");
     EXPECT_EQ(e.record.distanceCm, 32.58);
-    EXPECT_EQ(e.record.stddevCm, 0.41);
-    EXPECT_EQ(e.record.stderrCm, 0.13);
+    EXPECT_EQ(e.record.stddevCm, 0.4);
+    EXPECT_EQ(e.record.stderrCm, 0.125);
     EXPECT_EQ(e.record.pairs, 10);
     EXPECT_EQ(e.record.measured, 9);
     EXPECT_EQ(e.record.left.area, 13466.0);
