@@ -98,7 +98,8 @@ HistoryError sqliteError(sqlite3* db, const std::filesystem::path& path, int cod
     std::string detail = db ? sqlite3_errmsg(db) : sqlite3_errstr(code);
     if (detail.empty() || detail == "not an error")
         detail = sqlite3_errstr(code);
-    std::string message = what + ": " + detail + " (" + codeName(code) + ")";
+    std::string message =
+        what + ": " + detail + " (" + codeName(code) + ", code " + std::to_string(code) + ")";
     if (const int sysErrno = db ? sqlite3_system_errno(db) : 0; sysErrno != 0)
         message += ", " + std::string(std::strerror(sysErrno));
     return makeError(kindOfSqliteCode(code), path, message, code);

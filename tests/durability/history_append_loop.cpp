@@ -9,6 +9,7 @@
 #include "app/history/history.h"
 #include "app/history/timestamp.h"
 #include "tests/durability/kill_loop.h"
+#include "tests/unit/history/sample_record.h"
 
 namespace {
 
@@ -53,22 +54,14 @@ int main(int argc, char** argv) {
         "# run " + std::to_string(getpid()) + "\n[ranging]\nbaseline_mm = 80\nrepeats = 10\n";
     std::int64_t next = 0;
     for (std::int64_t n = 0;; ++n) {
-        rangefinder::history::HistoryRecord r;
-        r.unixMs = rangefinder::history::nowUnixMs();
-        r.status = n % 5 == 4 ? "no_target" : "ok";
-        if (r.status == "ok") {
-            r.distanceCm = 30.0 + double(n % 200) / 10.0;
-            r.stddevCm = 0.4;
-            r.stderrCm = 0.4 / 3.1623;
-            r.left = {13466.0 + double(n), 320.0, 240.0};
-            r.right = {13380.0 + double(n), 300.0, 241.0};
+        auto r = rangefinder::history::test::sampleRecord(rangefinder::history::nowUnixMs(),
+                                                          30.0 + double(n % 200) / 10.0, config);
+        if (n % 5 == 4) { // now and then a failed reading, with its nulls
+            r.status = "no_target";
+            r.distanceCm.reset();
+            r.measured = 0;
+            r.left = r.right = {};
         }
-        r.pairs = 10;
-        r.measured = r.status == "ok" ? 10 : 0;
-        r.model = "area_cubic";
-        r.latencyMs = 40.0;
-        r.skewMs = 2.5;
-        r.config = config;
         if (lie && next > 0) {
             if (!writeAll(fd, std::to_string(next) + "\n"))
                 return 1;

@@ -11,6 +11,7 @@
 
 #include "app/history/history.h"
 #include "app/history/timestamp.h"
+#include "tests/unit/history/sample_record.h"
 
 namespace {
 
@@ -28,21 +29,7 @@ void removeDb(const std::filesystem::path& db) {
 }
 
 HistoryRecord record(std::int64_t n) {
-    HistoryRecord r;
-    r.unixMs = nowUnixMs();
-    r.status = "ok";
-    r.distanceCm = 30.0 + double(n % 200) / 10.0;
-    r.stddevCm = 0.4;
-    r.stderrCm = 0.13;
-    r.pairs = 10;
-    r.measured = 10;
-    r.left = {13466.0, 320.0, 240.0};
-    r.right = {13380.0, 300.0, 241.0};
-    r.model = "area_cubic";
-    r.latencyMs = 40.0;
-    r.skewMs = 2.5;
-    r.config = "[ranging]\nbaseline_mm = 80\nrepeats = 10\n";
-    return r;
+    return test::sampleRecord(nowUnixMs(), 30.0 + double(n % 200) / 10.0);
 }
 
 double percentile(std::vector<double> v, double p) {

@@ -1,5 +1,7 @@
 // Tests of the history store: schema, append and queries, config dedup, concurrent readers,
 // a full disk, damaged and foreign files, and moving a corrupt file aside.
+#include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +10,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "app/history/history.h"
 #include "app/history/sha256.h"
@@ -58,6 +62,31 @@ struct RawDb {
 std::string readBytes(const std::filesystem::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Appends under a file size limit until the kernel refuses; exits 0 when the store said so
+// with Kind::Full or Kind::Io, named the file and kept every row it had confirmed.
+[[noreturn]] void appendUnderAFileSizeLimit(const std::filesystem::path& path) {
+    ::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{256 * 1024, 256 * 1024};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    auto h = History::open(path);
+    if (!h)
+        _exit(10);
+    tl::expected<std::int64_t, HistoryError> id;
+    int saved = 0;
+    for (int i = 0; i < 100000 && (id = h->append(reading(k10am + i))); ++i)
+        ++saved;
+    const Kind kind = id ? Kind::Other : id.error().kind;
+    if (id || (kind != Kind::Full && kind != Kind::Io))
+        _exit(11);
+    if (id.error().message.find(path.string()) == std::string::npos)
+        _exit(12);
+    if (h->count().value_or(-1) != saved)
+        _exit(13);
+    std::fprintf(stderr, "%d saved, then %s: %s\n", saved, std::string(toString(kind)).c_str(),
+                 id.error().message.c_str());
+    _exit(0);
 }
 
 class AHistory : public ::testing::Test {
@@ -302,6 +331,32 @@ TEST_F(AHistory, ReportsFullKeepsCommittedRowsAndAppendsAgainOnceThereIsSpace) {
     EXPECT_GT(*retried, saved.back());
     EXPECT_EQ(h.count().value(), static_cast<std::int64_t>(saved.size()) + 1);
     EXPECT_TRUE(h.integrityCheck());
+}
+
+TEST_F(AHistory, ReportsAWriteTheKernelRefusesAsFullOrIoAndKeepsWhatWasCommitted) {
+    { openStore(); }
+    // In a child, a file size limit makes the kernel cut the WAL's writes short (SQLite:
+    // FULL) or refuse them with EFBIG (SQLite: IOERR_WRITE), like a failing SD card.
+    EXPECT_EXIT(appendUnderAFileSizeLimit(path_), ::testing::ExitedWithCode(0),
+                "saved, then (full|io): history ");
+    History h = openStore();
+    EXPECT_GT(h.count().value(), 10);
+    EXPECT_TRUE(h.integrityCheck());
+    append(h, reading(k10am));
+}
+
+TEST(AnSqliteCode, MapsToTheKindTheDaemonActsOn) {
+    EXPECT_EQ(kindOfSqliteCode(SQLITE_FULL), Kind::Full);
+    EXPECT_EQ(kindOfSqliteCode(SQLITE_IOERR_WRITE), Kind::Io);
+    EXPECT_EQ(kindOfSqliteCode(SQLITE_IOERR_FSYNC), Kind::Io);
+    EXPECT_EQ(kindOfSqliteCode(SQLITE_READONLY_DBMOVED), Kind::ReadOnly);
+    EXPECT_EQ(kindOfSqliteCode(SQLITE_CORRUPT), Kind::Corrupt);
+    EXPECT_EQ(kindOfSqliteCode(SQLITE_NOTADB), Kind::Corrupt);
+    EXPECT_EQ(kindOfSqliteCode(SQLITE_CANTOPEN), Kind::Missing);
+    EXPECT_EQ(kindOfSqliteCode(SQLITE_BUSY_SNAPSHOT), Kind::Busy);
+    EXPECT_EQ(kindOfSqliteCode(SQLITE_CONSTRAINT_CHECK), Kind::Invalid);
+    EXPECT_EQ(kindOfSqliteCode(SQLITE_NOMEM), Kind::Other);
+    EXPECT_EQ(toString(Kind::Full), "full");
 }
 
 // ---- damaged, foreign and missing files ------------------------------------------------
