@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
         if (lie && next > 0) {
             if (!writeAll(fd, std::to_string(next) + "\n"))
                 return 1;
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
         }
         const auto id = history->append(r);
         if (!id) {

@@ -52,9 +52,11 @@ Child spawn(const std::vector<std::string>& command) {
     return {pid, fds[0]};
 }
 
-// Reads whatever the writer has reported until `deadline` (or EOF when there is none).
+// Reads whatever the writer reports until `deadline` (or EOF when there is none), or, with
+// `untilOne`, until it has reported one more id.
 void drain(int fd, std::string& pending, std::set<std::int64_t>& ids,
-           std::optional<Clock::time_point> deadline) {
+           std::optional<Clock::time_point> deadline, bool untilOne = false) {
+    const std::size_t before = ids.size();
     for (;;) {
         int timeoutMs = -1;
         if (deadline) {
@@ -85,6 +87,8 @@ void drain(int fd, std::string& pending, std::set<std::int64_t>& ids,
             if (!line.empty() && end && *end == '\0')
                 ids.insert(id);
         }
+        if (untilOne && ids.size() > before)
+            return;
     }
 }
 
@@ -117,6 +121,11 @@ KillLoopResult runKillLoop(const KillLoopOptions& options, std::ostream& log) {
             break;
         }
         std::string pending;
+        // Every other run counts its life from the writer's first report, so kills land in
+        // steady writing even when start-up is slow (ASan, a loaded machine); the others
+        // count from the start and so also hit start-up and schema creation.
+        if (run % 2 == 1)
+            drain(child.readFd, pending, reported, Clock::now() + std::chrono::seconds(30), true);
         drain(child.readFd, pending, reported,
               Clock::now() + std::chrono::milliseconds(delayMs(random)));
         int status = 0;
