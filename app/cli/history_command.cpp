@@ -14,7 +14,7 @@ namespace rangefinder::cli {
 namespace {
 
 struct HistoryCommandOptions {
-    std::string db, since, limit;
+    std::string db, config, since, limit;
     bool json = false;
     bool csv = false;
 };
@@ -22,10 +22,15 @@ struct HistoryCommandOptions {
 // The table shows the last readings; --json and --csv are exports and give them all.
 constexpr std::size_t kTableLimit = 20;
 
-// Where the history is: --db, else the daemon's default under its state directory.
-// When --config lands, the config file's history path goes between the two.
-std::filesystem::path historyPath(const HistoryCommandOptions& opt) {
-    return opt.db.empty() ? history::defaultPath() : std::filesystem::path(opt.db);
+// Where the history is: --db, else the settings' [history] path, else the daemon's default
+// under its state directory (as rangefinderd picks it).
+std::filesystem::path historyPath(const HistoryCommandOptions& opt,
+                                  const config::Config& settings) {
+    if (!opt.db.empty())
+        return opt.db;
+    if (!settings.history.path.empty())
+        return settings.history.path;
+    return history::defaultPath();
 }
 
 // The shortest text that reads back as the same double; empty for null.
@@ -144,6 +149,11 @@ void writeText(std::ostream& out, const std::vector<history::HistoryEntry>& entr
 }
 
 int showHistory(const HistoryCommandOptions& opt, Streams io) {
+    auto settings = loadConfigOption(opt.config);
+    if (!settings) {
+        io.err << "rangefinder history: " << settings.error() << "\n";
+        return kBadConfig;
+    }
     std::optional<std::int64_t> since;
     if (!opt.since.empty()) {
         since = history::parseTime(opt.since, history::nowUnixMs());
@@ -165,12 +175,12 @@ int showHistory(const HistoryCommandOptions& opt, Streams io) {
         }
     }
     // Read-only: it runs beside the daemon, which keeps writing (WAL lets both).
-    const std::filesystem::path path = historyPath(opt);
+    const std::filesystem::path path = historyPath(opt, *settings);
     auto store = history::History::openReadOnly(path);
     if (!store) {
         io.err << "rangefinder history: " << store.error().message << "\n";
         if (store.error().kind == history::HistoryError::Kind::Missing && opt.db.empty())
-            io.err << "rangefinder history: give the database with --db PATH\n";
+            io.err << "rangefinder history: give the database with --db PATH or --config\n";
         return kBadInput;
     }
     auto entries = store->list(since, limit);
@@ -201,6 +211,8 @@ void addHistoryCommand(CLI::App& app, Action& action) {
                     std::string("History database (default: ") + history::kDefaultPath +
                         ", or $STATE_DIRECTORY/history.db)")
         ->type_name("PATH");
+    cmd->add_option("--config", opt->config,
+                    "Settings file (TOML): its [history] path, when there is no --db");
     auto* json = cmd->add_flag("--json", opt->json, "One JSON object per reading (JSON Lines)");
     auto* csv = cmd->add_flag("--csv", opt->csv, "CSV with a header line");
     json->excludes(csv);
@@ -212,7 +224,7 @@ void addHistoryCommand(CLI::App& app, Action& action) {
                     "At most N readings (default: 20 in the table, all with --json or --csv)")
         ->type_name("N");
     cmd->footer("Exit codes: 0 listed (also when there are none), 2 usage, bad input, or a "
-                "missing or unreadable database.");
+                "missing or unreadable database, 78 bad settings.");
     cmd->callback([opt, &action] { action = [opt](Streams io) { return showHistory(*opt, io); }; });
 }
 

@@ -194,6 +194,31 @@ TEST_F(HistoryCommand, NamesACorruptDatabaseAndExitsTwo) {
     EXPECT_THAT(r.err, HasSubstr("not an SQLite database"));
 }
 
+TEST_F(HistoryCommand, FindsTheDatabaseThroughTheSettingsFile) {
+    store({1, 2});
+    const auto settings =
+        dir_.write("rangefinder.toml", "[history]\npath = \"" + db_.string() + "\"\n");
+    const Outcome r = rangefinder({"history", "--config", settings.string(), "--json"});
+    EXPECT_EQ(r.code, kMeasured) << r.err;
+    EXPECT_EQ(jsonLines(r.out).size(), 2u);
+}
+
+TEST_F(HistoryCommand, PrefersDbToTheSettingsFile) {
+    store({1});
+    const auto settings =
+        dir_.write("rangefinder.toml", "[history]\npath = \"/nonexistent/history.db\"\n");
+    const Outcome r = history({"--config", settings.string(), "--json"});
+    EXPECT_EQ(r.code, kMeasured) << r.err;
+    EXPECT_EQ(jsonLines(r.out).size(), 1u);
+}
+
+TEST_F(HistoryCommand, RefusesABadSettingsFileWithExit78) {
+    const auto settings = dir_.write("rangefinder.toml", "[history]\npaht = \"x\"\n");
+    const Outcome r = rangefinder({"history", "--config", settings.string()});
+    EXPECT_EQ(r.code, kBadConfig);
+    EXPECT_THAT(r.err, HasSubstr(settings.string() + ":2"));
+}
+
 TEST_F(HistoryCommand, ReadsWhileTheDaemonHoldsTheDatabaseOpen) {
     auto writer = history::History::open(db_);
     ASSERT_TRUE(writer);
