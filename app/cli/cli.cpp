@@ -23,6 +23,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addConfigCommand(app, action);
     addPressCommand(app, action);
     addListCamerasCommand(app, action);
+    addHistoryCommand(app, action);
 
     try {
         app.parse(argc, argv);
