@@ -1,0 +1,126 @@
+// Shapes, light, colours and the object spec parser of the renderer's scene.
+#include "tests/tools/render_stereo/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+namespace rangefinder::render {
+
+Mat3 rotationDeg(double yawDeg, double pitchDeg, double rollDeg) {
+    const double k = std::numbers::pi / 180;
+    const double cy = std::cos(yawDeg * k), sy = std::sin(yawDeg * k);
+    const double cp = std::cos(pitchDeg * k), sp = std::sin(pitchDeg * k);
+    const double cr = std::cos(rollDeg * k), sr = std::sin(rollDeg * k);
+    const Mat3 ry(cy, 0, sy, 0, 1, 0, -sy, 0, cy);
+    const Mat3 rx(1, 0, 0, 0, cp, -sp, 0, sp, cp);
+    const Mat3 rz(cr, -sr, 0, sr, cr, 0, 0, 0, 1);
+    return ry * rx * rz;
+}
+
+std::optional<Surface> Disc::at(double u, double v) const {
+    if (u * u + v * v > radius_ * radius_)
+        return std::nullopt;
+    return Surface{0, albedo_};
+}
+
+std::optional<Surface> Rectangle::at(double u, double v) const {
+    if (std::abs(u) > halfW_ || std::abs(v) > halfH_)
+        return std::nullopt;
+    return Surface{0, albedo_};
+}
+
+double Lighting::irradiance(const Vec3& point, const Vec3& normal) const {
+    const double falloff = 1 + (gradientPerM[0] * point[0] + gradientPerM[1] * point[1]) / 1000.0;
+    return level * std::max(0.0, falloff) * std::abs(normal[2]);
+}
+
+std::optional<cv::Vec3d> srgbColour(std::string_view name) {
+    static const std::map<std::string_view, cv::Vec3d> named{
+        {"ruby", {134, 26, 34}},    // RAL 3003 ruby red
+        {"paper", {236, 233, 222}}, // off-white printer paper
+        {"orange", {218, 110, 0}},  // RAL 2000 yellow orange
+        {"black", {25, 25, 25}},    {"white", {245, 245, 245}},
+    };
+    if (const auto it = named.find(name); it != named.end())
+        return it->second;
+    const auto c = parseTriple(name);
+    if (!c || std::any_of(c->val, c->val + 3, [](double v) { return v < 0 || v > 255; }))
+        return std::nullopt;
+    return c;
+}
+
+Rgb linearFromSrgb(const cv::Vec3d& srgb255) {
+    Rgb out;
+    for (int i = 0; i < 3; ++i) {
+        const double c = srgb255[i] / 255.0;
+        out[i] = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    }
+    return out;
+}
+
+SceneObject paperBackground(double zMm, Rgb albedo) {
+    return {"background", Pose{{0, 0, zMm}, Mat3::eye()}, std::make_shared<Fill>(albedo)};
+}
+
+tl::expected<SceneObject, std::string> parseObject(std::string_view spec) {
+    auto fail = [&](const std::string& why) {
+        return tl::unexpected("object '" + std::string(spec) + "': " + why);
+    };
+    const auto colon = spec.find(':');
+    const std::string kind(spec.substr(0, colon));
+    std::map<std::string, std::string> keys;
+    if (colon != std::string_view::npos) {
+        std::string_view rest = spec.substr(colon + 1);
+        while (!rest.empty()) {
+            const auto comma = rest.find(',');
+            const std::string_view item = rest.substr(0, comma);
+            const auto eq = item.find('=');
+            if (eq == std::string_view::npos)
+                return fail("'" + std::string(item) + "' is not key=value");
+            keys[std::string(item.substr(0, eq))] = std::string(item.substr(eq + 1));
+            rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+        }
+    }
+    std::map<std::string, double> numbers{{"x", 0},   {"y", 0},     {"z", 350},
+                                          {"yaw", 0}, {"pitch", 0}, {"roll", 0},
+                                          {"d", 82},  {"w", 80},    {"h", 80}};
+    std::string colour = "ruby";
+    for (const auto& [key, text] : keys) {
+        if (key == "colour" || key == "color") {
+            colour = text;
+            continue;
+        }
+        if (!numbers.contains(key))
+            return fail("unknown key '" + key + "' (x y z yaw pitch roll d w h colour)");
+        const auto v = parseNumber(text);
+        if (!v)
+            return fail(key + "='" + text + "' is not a number");
+        numbers[key] = *v;
+    }
+    const auto srgb = srgbColour(colour);
+    if (!srgb)
+        return fail("unknown colour '" + colour + "' (ruby paper orange black white or R/G/B)");
+    const Rgb albedo = linearFromSrgb(*srgb);
+    SceneObject object;
+    object.label = kind;
+    object.pose.position = {numbers["x"], numbers["y"], numbers["z"]};
+    object.pose.rotation = rotationDeg(numbers["yaw"], numbers["pitch"], numbers["roll"]);
+    if (numbers["z"] <= 0)
+        return fail("z must be in front of the rig (> 0 mm)");
+    if (kind == "disc") {
+        if (numbers["d"] <= 0)
+            return fail("d must be positive");
+        object.shape = std::make_shared<Disc>(numbers["d"], albedo);
+    } else if (kind == "rect") {
+        if (numbers["w"] <= 0 || numbers["h"] <= 0)
+            return fail("w and h must be positive");
+        object.shape = std::make_shared<Rectangle>(numbers["w"], numbers["h"], albedo);
+    } else {
+        return fail("unknown kind '" + kind + "' (disc, rect)");
+    }
+    return object;
+}
+
+} // namespace rangefinder::render
