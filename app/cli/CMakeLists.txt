@@ -1,5 +1,6 @@
 # The `rangefinder` command: a thin main over a library of subcommands (tested in-process).
-add_library(rangefinder_cli cli.cpp output.cpp solve_command.cpp measure_command.cpp)
+add_library(rangefinder_cli cli.cpp output.cpp solve_command.cpp measure_command.cpp
+            measure_dataset.cpp report_command.cpp)
 target_include_directories(rangefinder_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_cli
     PUBLIC rangefinder_ranging rangefinder_vision rangefinder_camera

@@ -1,11 +1,11 @@
 // Builds the CLI11 parser of `rangefinder`, runs the chosen subcommand, maps errors to codes.
 #include "app/cli/cli.h"
 
-#include "app/cli/commands.h"
+#include <exception>
 
 #include <CLI/CLI.hpp>
 
-#include <exception>
+#include "app/cli/commands.h"
 
 namespace rangefinder::cli {
 
@@ -19,6 +19,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     Action action;
     addSolveCommand(app, action);
     addMeasureCommand(app, action);
+    addReportCommand(app, action);
 
     try {
         app.parse(argc, argv);

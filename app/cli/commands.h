@@ -1,10 +1,10 @@
 // The subcommands of `rangefinder`, each registering its options and its action.
 #pragma once
 
-#include <CLI/App.hpp>
-
 #include <functional>
 #include <ostream>
+
+#include <CLI/App.hpp>
 
 namespace rangefinder::cli {
 
@@ -19,5 +19,6 @@ using Action = std::function<int(Streams)>;
 // Each adds its subcommand to `app` and sets `action` when that subcommand is chosen.
 void addSolveCommand(CLI::App& app, Action& action);
 void addMeasureCommand(CLI::App& app, Action& action);
+void addReportCommand(CLI::App& app, Action& action);
 
 } // namespace rangefinder::cli

@@ -1,13 +1,12 @@
 // `rangefinder measure`: one stereo pair of images, or every pair of a dataset folder.
+#include <memory>
+#include <vector>
+
 #include "app/cli/cli.h"
 #include "app/cli/commands.h"
+#include "app/cli/measure_dataset.h"
 #include "app/cli/output.h"
 #include "app/ranging/area_cubic_model.h"
-#include "drivers/camera/dataset.h"
-
-#include <memory>
-#include <sstream>
-#include <vector>
 
 namespace rangefinder::cli {
 namespace {
@@ -18,31 +17,6 @@ struct MeasureOptions {
     bool table = false;
 };
 
-// Loads both images of a pair and checks they can be compared.
-tl::expected<std::pair<cv::Mat, cv::Mat>, std::string>
-loadPair(const std::filesystem::path& left, const std::filesystem::path& right) {
-    auto l = drivers::loadImage(left);
-    if (!l)
-        return tl::unexpected(l.error());
-    auto r = drivers::loadImage(right);
-    if (!r)
-        return tl::unexpected(r.error());
-    if (l->size() != r->size()) {
-        std::ostringstream msg;
-        msg << left.string() << " is " << l->cols << "x" << l->rows << " but " << right.string()
-            << " is " << r->cols << "x" << r->rows << ": a stereo pair must have one size";
-        return tl::unexpected(msg.str());
-    }
-    return std::pair{std::move(*l), std::move(*r)};
-}
-
-ranging::PairReading measureImages(const cv::Mat& left, const cv::Mat& right,
-                                   vision::TargetDetector& detectLeft,
-                                   vision::TargetDetector& detectRight,
-                                   const ranging::DistanceModel& model) {
-    return ranging::measurePair(detectLeft.detect(left), detectRight.detect(right), model);
-}
-
 int measureOne(const MeasureOptions& opt, Streams io, const ranging::DistanceModel& model) {
     auto images = loadPair(opt.left, opt.right);
     if (!images) {
@@ -51,7 +25,7 @@ int measureOne(const MeasureOptions& opt, Streams io, const ranging::DistanceMod
     }
     vision::TargetDetector left, right;
     const ranging::PairReading pair =
-        measureImages(images->first, images->second, left, right, model);
+        ranging::measurePair(left.detect(images->first), right.detect(images->second), model);
     if (opt.json)
         io.out << pairJson(pair, std::nullopt).dump() << "\n";
     else
@@ -59,27 +33,14 @@ int measureOne(const MeasureOptions& opt, Streams io, const ranging::DistanceMod
     return pair.status == ranging::Status::Ok ? kMeasured : kNotOk;
 }
 
-int measureDataset(const MeasureOptions& opt, Streams io, const ranging::DistanceModel& model) {
-    auto dataset = drivers::readManifest(opt.dataset);
-    if (!dataset) {
-        io.err << "rangefinder measure: " << dataset.error() << "\n";
+int runDataset(const MeasureOptions& opt, Streams io, const ranging::DistanceModel& model) {
+    auto measured = measureDataset(opt.dataset, model);
+    if (!measured) {
+        io.err << "rangefinder measure: " << measured.error() << "\n";
         return kBadInput;
     }
-    // Everything is measured before anything is printed: a bad row stops the run with
-    // nothing half-written on stdout.
-    std::vector<Row> rows;
-    rows.reserve(dataset->rows.size());
-    vision::TargetDetector left, right;
-    for (const drivers::DatasetRow& row : dataset->rows) {
-        auto images = loadPair(dataset->leftPath(row), dataset->rightPath(row));
-        if (!images) {
-            io.err << "rangefinder measure: " << dataset->manifest.string() << ":" << row.line
-                   << ": " << images.error() << "\n";
-            return kBadInput;
-        }
-        rows.push_back({row.actualCm, measureImages(images->first, images->second, left,
-                                                    right, model)});
-    }
+    const std::vector<Row>& rows = measured->rows;
+    const drivers::Dataset& dataset = measured->dataset;
     bool allOk = true;
     for (const Row& r : rows)
         allOk = allOk && r.pair.status == ranging::Status::Ok;
@@ -91,7 +52,7 @@ int measureDataset(const MeasureOptions& opt, Streams io, const ranging::Distanc
         io.out << summaryJson(rows).dump() << "\n";
     } else {
         for (std::size_t i = 0; i < rows.size(); ++i)
-            io.out << dataset->rows[i].left << "  " << pairText(rows[i].pair, rows[i].actualCm)
+            io.out << dataset.rows[i].left << "  " << pairText(rows[i].pair, rows[i].actualCm)
                    << "\n";
         const Json s = summaryJson(rows)["summary"];
         io.out << s["ok"] << "/" << s["count"] << " ok";
@@ -127,8 +88,7 @@ void addMeasureCommand(CLI::App& app, Action& action) {
             throw CLI::RequiredError("--left and --right, or --dataset");
         action = [opt](Streams io) {
             const ranging::AreaCubicModel model;
-            return opt->dataset.empty() ? measureOne(*opt, io, model)
-                                        : measureDataset(*opt, io, model);
+            return opt->dataset.empty() ? measureOne(*opt, io, model) : runDataset(*opt, io, model);
         };
     });
 }

@@ -1,13 +1,13 @@
 // JSON, text and table output of readings.
 #include "app/cli/output.h"
 
-#include "app/ranging/statistics.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <vector>
+
+#include "app/ranging/statistics.h"
 
 namespace rangefinder::cli {
 namespace {
@@ -16,6 +16,12 @@ std::string fixed(double x, int decimals) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
     return buf;
+}
+
+// A distance as the manifest would write it: one decimal (the thesis' 27.5), or two when
+// the distance needs them (26.25 is not 26.2).
+std::string distanceText(double cm) {
+    return std::abs(cm * 10 - std::round(cm * 10)) < 1e-6 ? fixed(cm, 1) : fixed(cm, 2);
 }
 
 } // namespace
@@ -60,7 +66,8 @@ std::string pairText(const ranging::PairReading& pair, std::optional<double> act
     std::string s = pair.distanceCm ? fixed(*pair.distanceCm, 2) + " cm" : std::string("-");
     s += "  " + std::string(toString(pair.status));
     auto side = [](const vision::Detection& d) {
-        return d.blob ? fixed(d.blob->area, 0) + " px" : std::string(toString(ranging::fromTarget(d.status)));
+        return d.blob ? fixed(d.blob->area, 0) + " px"
+                      : std::string(toString(ranging::fromTarget(d.status)));
     };
     s += "  (left " + side(pair.left) + ", right " + side(pair.right) + ")";
     if (actualCm && pair.distanceCm)
@@ -69,74 +76,121 @@ std::string pairText(const ranging::PairReading& pair, std::optional<double> act
     return s;
 }
 
-void writeTable(std::ostream& out, std::span<const Row> rows, const ranging::DistanceModel& model) {
-    // Group by actual distance; rows without one are grouped together at the end.
-    std::map<double, std::vector<const Row*>> groups;
-    std::vector<const Row*> unknown;
-    for (const Row& r : rows)
-        (r.actualCm ? groups[*r.actualCm] : unknown).push_back(&r);
+std::vector<TableRow> tableRows(std::span<const Row> rows, const ranging::DistanceModel& model) {
+    std::map<double, std::vector<const Row*>> byActual;
+    std::vector<std::vector<const Row*>> unknown;
+    for (const Row& r : rows) {
+        if (r.actualCm)
+            byActual[*r.actualCm].push_back(&r);
+        else
+            unknown.push_back({&r});
+    }
 
-    char line[256];
-    std::snprintf(line, sizeof line, "%10s %11s %11s %11s %12s %9s %10s %7s  %s\n", "Actual(cm)",
-                  "Left area", "Right area", "Mean area", "Distance(cm)", "Error(%)",
-                  "s/sqrt(n)", "n", "status");
-    out << line;
-
-    auto writeGroup = [&](std::optional<double> actual, const std::vector<const Row*>& group) {
-        std::vector<double> distances;
+    auto summarizeGroup = [&](std::optional<double> actual, const std::vector<const Row*>& group) {
+        TableRow t;
+        t.actualCm = actual;
+        t.pairs = group.size();
         std::vector<ranging::PairReading> pairs;
+        std::vector<double> distances, lefts, rights, lxs, lys, rxs, rys;
         for (const Row* r : group) {
             pairs.push_back(r->pair);
-            if (r->pair.distanceCm)
-                distances.push_back(*r->pair.distanceCm);
+            if (!r->pair.distanceCm)
+                continue;
+            distances.push_back(*r->pair.distanceCm);
+            const vision::Blob& l = *r->pair.left.blob;
+            const vision::Blob& rt = *r->pair.right.blob;
+            lefts.push_back(l.area);
+            rights.push_back(rt.area);
+            lxs.push_back(l.centroid.x);
+            lys.push_back(l.centroid.y);
+            rxs.push_back(rt.centroid.x);
+            rys.push_back(rt.centroid.y);
         }
-        const ranging::Reading reading = ranging::combine(pairs, model, 1);
-        const std::string actualText = actual ? fixed(*actual, 1) : std::string("-");
-        const std::string count =
-            std::to_string(distances.size()) + "/" + std::to_string(group.size());
+        t.measured = distances.size();
         if (distances.empty()) {
-            std::snprintf(line, sizeof line, "%10s %11s %11s %11s %12s %9s %10s %7s  %s\n",
-                          actualText.c_str(), "-", "-", "-", "-", "-", "-", count.c_str(),
-                          std::string(toString(reading.status)).c_str());
-            out << line;
-            return;
+            t.status = ranging::combine(pairs, model, 1).status;
+            return t;
         }
         // The thesis' procedure (Table 4.3 -> 4.4): average the measurements over the
         // repeats, then ask the model about the average pair.
-        auto meanBlob = [&](auto pick) {
-            vision::Blob b;
-            std::vector<double> xs, ys, areas;
-            for (const Row* r : group)
-                if (r->pair.distanceCm) {
-                    const vision::Blob& blob = *pick(r->pair);
-                    areas.push_back(blob.area);
-                    xs.push_back(blob.centroid.x);
-                    ys.push_back(blob.centroid.y);
-                }
-            b.area = ranging::summarize(areas).mean;
-            b.centroid = {ranging::summarize(xs).mean, ranging::summarize(ys).mean};
-            return b;
-        };
-        const vision::Blob meanLeft = meanBlob([](const auto& p) { return &*p.left.blob; });
-        const vision::Blob meanRight = meanBlob([](const auto& p) { return &*p.right.blob; });
-        const double meanArea = 0.5 * (meanLeft.area + meanRight.area);
-        std::optional<double> distance = model.distanceCm(meanLeft, meanRight);
-        if (!distance)
-            distance = ranging::summarize(distances).mean;
-        const std::string error =
-            actual ? fixed(ranging::errorPercent(*distance, *actual), 2) : std::string("-");
-        const std::string status =
-            model.span().contains(*distance) ? std::string("ok") : std::string("out_of_range");
-        std::snprintf(line, sizeof line, "%10s %11.1f %11.1f %11.1f %12.2f %9s %10.3f %7s  %s\n",
-                      actualText.c_str(), meanLeft.area, meanRight.area, meanArea, *distance, error.c_str(),
-                      ranging::summarize(distances).standardError, count.c_str(),
-                      status.c_str());
-        out << line;
+        auto mean = [](const std::vector<double>& v) { return ranging::summarize(v).mean; };
+        vision::Blob meanLeft, meanRight;
+        meanLeft.area = mean(lefts);
+        meanLeft.centroid = {mean(lxs), mean(lys)};
+        meanRight.area = mean(rights);
+        meanRight.centroid = {mean(rxs), mean(rys)};
+        t.leftArea = meanLeft.area;
+        t.rightArea = meanRight.area;
+        t.meanArea = 0.5 * (meanLeft.area + meanRight.area);
+        t.distanceCm = model.distanceCm(meanLeft, meanRight);
+        if (!t.distanceCm)
+            t.distanceCm = mean(distances);
+        if (actual)
+            t.errorPct = ranging::errorPercent(*t.distanceCm, *actual);
+        const ranging::Summary spread = ranging::summarize(distances);
+        if (spread.n >= 2)
+            t.standardErrorCm = spread.standardError;
+        t.status = model.span().contains(*t.distanceCm) ? ranging::Status::Ok
+                                                        : ranging::Status::OutOfRange;
+        return t;
     };
-    for (const auto& [actual, group] : groups)
-        writeGroup(actual, group);
-    if (!unknown.empty())
-        writeGroup(std::nullopt, unknown);
+
+    std::vector<TableRow> table;
+    for (const auto& [actual, group] : byActual)
+        table.push_back(summarizeGroup(actual, group));
+    for (const auto& group : unknown)
+        table.push_back(summarizeGroup(std::nullopt, group));
+    return table;
+}
+
+TableError tableError(std::span<const TableRow> table) {
+    TableError e;
+    double sum = 0;
+    for (const TableRow& t : table) {
+        if (!t.errorPct)
+            continue;
+        const double magnitude = std::abs(*t.errorPct);
+        ++e.rows;
+        sum += magnitude;
+        if (!e.worstActualCm || magnitude > e.maxPct) {
+            e.maxPct = magnitude;
+            e.worstActualCm = t.actualCm;
+        }
+    }
+    if (e.rows > 0)
+        e.meanPct = sum / static_cast<double>(e.rows);
+    return e;
+}
+
+void writeTable(std::ostream& out, std::span<const Row> rows, const ranging::DistanceModel& model) {
+    const std::vector<TableRow> table = tableRows(rows, model);
+    char line[256];
+    const char* const header = "%10s %11s %11s %11s %12s %9s %10s %7s  %s\n";
+    std::snprintf(line, sizeof line, header, "Actual(cm)", "Left area", "Right area", "Mean area",
+                  "Distance(cm)", "Error(%)", "s/sqrt(n)", "n", "status");
+    out << line;
+    for (const TableRow& t : table) {
+        const std::string actual = t.actualCm ? distanceText(*t.actualCm) : std::string("-");
+        const std::string count = std::to_string(t.measured) + "/" + std::to_string(t.pairs);
+        const std::string status(toString(t.status));
+        if (!t.distanceCm) {
+            std::snprintf(line, sizeof line, header, actual.c_str(), "-", "-", "-", "-", "-", "-",
+                          count.c_str(), status.c_str());
+        } else {
+            const std::string error = t.errorPct ? fixed(*t.errorPct, 2) : std::string("-");
+            const std::string se =
+                t.standardErrorCm ? fixed(*t.standardErrorCm, 3) : std::string("-");
+            std::snprintf(line, sizeof line, "%10s %11.1f %11.1f %11.1f %12.2f %9s %10s %7s  %s\n",
+                          actual.c_str(), t.leftArea, t.rightArea, t.meanArea, *t.distanceCm,
+                          error.c_str(), se.c_str(), count.c_str(), status.c_str());
+        }
+        out << line;
+    }
+    const TableError e = tableError(table);
+    if (e.rows > 0)
+        out << "max |error| " << fixed(e.maxPct, 2) << " % (at " << distanceText(*e.worstActualCm)
+            << " cm), mean |error| " << fixed(e.meanPct, 2) << " % over " << e.rows
+            << " distances; model " << model.name() << "\n";
 }
 
 Json summaryJson(std::span<const Row> rows) {

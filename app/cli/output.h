@@ -1,14 +1,15 @@
 // How readings are written: JSON objects of the contract, text lines, the thesis' table.
 #pragma once
 
-#include "app/ranging/reading.h"
-
-#include <nlohmann/json.hpp>
-
 #include <optional>
 #include <ostream>
 #include <span>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/ranging/reading.h"
 
 namespace rangefinder::cli {
 
@@ -33,9 +34,33 @@ struct Row {
     ranging::PairReading pair;
 };
 
-// The thesis' tables (4.1-4.10 side by side): rows grouped by actual distance, the areas
-// averaged over the repeats, the distance of the mean area, its error, the spread of the
-// per-pair distances (s/sqrt(n)) and the count.
+// One line of the thesis' tables: the repeats at one actual distance (Tables 4.1-4.3 average
+// the areas over the repeats, Table 4.4 asks the model about the mean pair, 4.5 its error).
+struct TableRow {
+    std::optional<double> actualCm;
+    std::size_t pairs = 0;    // rows in the group
+    std::size_t measured = 0; // of them, rows both cameras measured (with a distance)
+    double leftArea = 0, rightArea = 0, meanArea = 0; // means over the measured rows
+    std::optional<double> distanceCm;                 // the model's distance of the mean pair
+    std::optional<double> errorPct;                   // signed, of distanceCm against actualCm
+    std::optional<double> standardErrorCm;            // s/sqrt(n) of the per-pair distances, n >= 2
+    ranging::Status status = ranging::Status::NoTarget;
+};
+
+// Rows with an actual distance are grouped by it, ascending; a row without one stays alone
+// (two unknown distances are not the same distance).
+std::vector<TableRow> tableRows(std::span<const Row> rows, const ranging::DistanceModel& model);
+
+// The largest and the mean |error| over the table's rows that have one.
+struct TableError {
+    std::size_t rows = 0;
+    double maxPct = 0, meanPct = 0;
+    std::optional<double> worstActualCm;
+};
+TableError tableError(std::span<const TableRow> table);
+
+// The thesis' tables 4.1-4.5 side by side: actual, left area, right area, mean area, distance,
+// error %, s/sqrt(n), measured/pairs and status; then a line with the largest and mean |error|.
 void writeTable(std::ostream& out, std::span<const Row> rows, const ranging::DistanceModel& model);
 
 // The dataset summary: {"summary":{"count","ok","max_error_pct","mean_error_pct"}}; the

@@ -1,0 +1,33 @@
+// Loading stereo pairs and measuring every pair of a dataset folder (measure and report).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <tl/expected.hpp>
+
+#include "app/cli/output.h"
+#include "app/ranging/model.h"
+#include "drivers/camera/dataset.h"
+
+namespace rangefinder::cli {
+
+// Loads both images of a pair and checks they can be compared (one frame size).
+tl::expected<std::pair<cv::Mat, cv::Mat>, std::string> loadPair(const std::filesystem::path& left,
+                                                                const std::filesystem::path& right);
+
+struct MeasuredDataset {
+    drivers::Dataset dataset;
+    std::vector<Row> rows; // one per manifest row, in order
+};
+
+// Reads the manifest and measures every pair with the default vision settings and `model`.
+// Everything is measured before anything is returned: a bad row is an error naming the
+// manifest line, and the caller has printed nothing yet.
+tl::expected<MeasuredDataset, std::string> measureDataset(const std::filesystem::path& dir,
+                                                          const ranging::DistanceModel& model);
+
+} // namespace rangefinder::cli

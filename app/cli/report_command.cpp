@@ -1,0 +1,261 @@
+// `rangefinder report --dataset DIR --plot FILE.png`: a dataset's accuracy as a gnuplot figure.
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <sstream>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "app/cli/cli.h"
+#include "app/cli/commands.h"
+#include "app/cli/measure_dataset.h"
+#include "app/cli/output.h"
+#include "app/ranging/area_cubic_model.h"
+
+extern char** environ;
+
+namespace rangefinder::cli {
+namespace {
+
+struct ReportOptions {
+    std::string dataset, plot, title;
+    std::string gnuplot = "gnuplot";
+    int width = 900, height = 1000;
+};
+
+// A gnuplot single-quoted string: only ' itself needs escaping, as ''.
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (const char c : s)
+        q += c == '\'' ? std::string("''") : std::string(1, c);
+    return q + "'";
+}
+
+// The generated script: the measurements as inline data blocks, then the two panels.
+std::string plotScript(const ReportOptions& opt, const std::string& title,
+                       std::span<const Row> rows, std::span<const TableRow> table,
+                       const ranging::AreaCubicModel& model) {
+    std::ostringstream s;
+    s.precision(10);
+    double lo = model.span().minCm, hi = model.span().maxCm;
+    for (const Row& r : rows)
+        if (r.actualCm) {
+            lo = std::min(lo, *r.actualCm);
+            hi = std::max(hi, *r.actualCm);
+        }
+    lo = std::floor(lo - 2);
+    hi = std::ceil(hi + 2);
+
+    s << "set encoding utf8\n"
+      << "set terminal pngcairo size " << opt.width << "," << opt.height
+      << " font 'DejaVu Sans,11' noenhanced\n"
+      << "set output " << quoted(opt.plot) << "\n";
+    // Each pair: actual, left area, right area, mean area, distance, error %.
+    s << "$pairs << EOD\n";
+    for (const Row& r : rows)
+        if (r.actualCm && r.pair.distanceCm)
+            s << *r.actualCm << " " << r.pair.left.blob->area << " " << r.pair.right.blob->area
+              << " " << r.pair.areaMean << " " << *r.pair.distanceCm << " "
+              << ranging::errorPercent(*r.pair.distanceCm, *r.actualCm) << "\n";
+    s << "EOD\n";
+    // Each distance: actual, mean areas (left right pair), distance of the mean pair, error %,
+    // 3 s/sqrt(n) of the distance in % of the actual distance.
+    s << "$groups << EOD\n";
+    for (const TableRow& t : table)
+        if (t.actualCm && t.distanceCm)
+            s << *t.actualCm << " " << t.leftArea << " " << t.rightArea << " " << t.meanArea << " "
+              << *t.distanceCm << " " << *t.errorPct << " "
+              << 300 * t.standardErrorCm.value_or(0) / *t.actualCm << "\n";
+    s << "EOD\n";
+    const auto& c = model.cubic().c;
+    s << "model(x) = " << c[3] << "*x**3 + " << c[2] << "*x**2 + " << c[1] << "*x + " << c[0]
+      << "\n";
+    s << "set multiplot layout 2,1 title " << quoted(title) << "\n"
+      << "set grid\n"
+      << "set lmargin 12\nset rmargin 4\n"
+      << "set xrange [" << lo << ":" << hi << "]\n"
+      << "set xlabel 'Actual distance (cm)'\n"
+      << "set object 1 rect from " << model.span().minCm << ", graph 0 to " << model.span().maxCm
+      << ", graph 1 behind fc rgb '#f2f2f2' fs solid 1.0 noborder\n"
+      << "set key top right box opaque\n"
+      << "set title 'Blob area against distance (thesis Fig. 3.16); shaded: calibrated range'\n"
+      << "set ylabel 'Area after erosion (px)'\n"
+      << "set samples 400\n"
+      << "plot model(x) with lines lw 2 lc rgb '#c0392b' title 'model: " << model.name()
+      << "', \\\n"
+      << "     $pairs using ($1-0.25):2 with points pt 7 ps 0.5 lc rgb '#2e86c1' title 'left "
+         "camera', \\\n"
+      << "     $pairs using ($1+0.25):3 with points pt 7 ps 0.5 lc rgb '#e67e22' title 'right "
+         "camera', \\\n"
+      << "     $groups using 1:4 with points pt 4 ps 1.5 lw 2 lc rgb 'black' title 'mean pair "
+         "(virtual centre camera)'\n"
+      << "set title 'Distance error (paper Fig. 6)'\n"
+      << "set ylabel 'Error (%)'\n"
+      << "set key top left box opaque\n"
+      << "plot 0 with lines lc rgb '#7f8c8d' notitle, \\\n"
+      << "     $pairs using 1:6 with points pt 7 ps 0.5 lc rgb '#95a5a6' title 'each pair', \\\n"
+      << "     $groups using 1:6:7 with yerrorlines pt 7 ps 1.2 lw 2 lc rgb '#c0392b' title "
+         "'mean pair, bars 3 s/sqrt(n)'\n"
+      << "unset multiplot\n"
+      << "set output\n";
+    return s.str();
+}
+
+// A temporary file that is removed again; path() is empty when it could not be made.
+class TempFile {
+public:
+    explicit TempFile(const std::string& suffix) {
+        std::string name =
+            (std::filesystem::temp_directory_path() / ("rangefinder-report-XXXXXX" + suffix))
+                .string();
+        const int fd = mkstemps(name.data(), static_cast<int>(suffix.size()));
+        if (fd >= 0) {
+            ::close(fd);
+            path_ = name;
+        }
+    }
+    ~TempFile() {
+        if (!path_.empty())
+            std::remove(path_.c_str());
+    }
+    TempFile(const TempFile&) = delete;
+    TempFile& operator=(const TempFile&) = delete;
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+};
+
+std::string readAll(const std::string& path) {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Runs `program script` with stderr to `log`; the exit status, or -errno if it did not start.
+int runGnuplot(const std::string& program, const std::string& script, const std::string& log) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_TRUNC, 0);
+    std::string arg0 = program, arg1 = script;
+    char* argv[] = {arg0.data(), arg1.data(), nullptr};
+    pid_t pid = 0;
+    const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0)
+        return -rc;
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR)
+            return -errno;
+    if (WIFEXITED(status))
+        return WEXITSTATUS(status);
+    return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+int report(const ReportOptions& opt, Streams io) {
+    // Fail on an unwritable output first, with the reason, not later in gnuplot's words.
+    if (!std::ofstream(opt.plot, std::ios::binary | std::ios::trunc)) {
+        io.err << "rangefinder report: cannot write " << opt.plot << ": " << std::strerror(errno)
+               << "\n";
+        return kBadInput;
+    }
+    const ranging::AreaCubicModel model;
+    auto measured = measureDataset(opt.dataset, model);
+    if (!measured) {
+        io.err << "rangefinder report: " << measured.error() << "\n";
+        std::remove(opt.plot.c_str());
+        return kBadInput;
+    }
+    const std::vector<TableRow> table = tableRows(measured->rows, model);
+    const TableError error = tableError(table);
+    if (error.rows == 0) {
+        io.err << "rangefinder report: " << measured->dataset.manifest.string()
+               << ": no pair with both an actual_cm and a measured distance: nothing to plot\n";
+        std::remove(opt.plot.c_str());
+        return kBadInput;
+    }
+    std::string title = opt.title;
+    if (title.empty()) {
+        const std::filesystem::path dir = std::filesystem::absolute(opt.dataset).lexically_normal();
+        title = (dir.has_filename() ? dir.filename() : dir.parent_path().filename()).string();
+        char worst[160];
+        std::snprintf(worst, sizeof worst,
+                      ": max |error| %.2f %%, mean |error| %.2f %% over %zu distances",
+                      error.maxPct, error.meanPct, error.rows);
+        title += worst;
+    }
+    TempFile script(".gp"), log(".log");
+    if (script.path().empty() || log.path().empty()) {
+        io.err << "rangefinder report: cannot create a temporary file in "
+               << std::filesystem::temp_directory_path().string() << ": " << std::strerror(errno)
+               << "\n";
+        return kBadInput;
+    }
+    {
+        std::ofstream out(script.path());
+        out << plotScript(opt, title, measured->rows, table, model);
+        if (!out) {
+            io.err << "rangefinder report: cannot write " << script.path() << "\n";
+            return kBadInput;
+        }
+    }
+    const int rc = runGnuplot(opt.gnuplot, script.path(), log.path());
+    if (rc < 0) {
+        io.err << "rangefinder report: cannot run " << opt.gnuplot << ": " << std::strerror(-rc)
+               << (rc == -ENOENT ? " (install gnuplot-nox: apt-get install gnuplot-nox)" : "")
+               << "\n";
+        std::remove(opt.plot.c_str());
+        return kBadInput;
+    }
+    if (rc != 0) {
+        std::string why = readAll(log.path());
+        while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
+            why.pop_back();
+        io.err << "rangefinder report: " << opt.gnuplot << " failed (exit " << rc << ") drawing "
+               << opt.plot << (why.empty() ? "" : ": ") << why << "\n";
+        std::remove(opt.plot.c_str());
+        return kBadInput;
+    }
+    std::error_code ec;
+    if (std::filesystem::file_size(opt.plot, ec) == 0 || ec) {
+        io.err << "rangefinder report: " << opt.gnuplot << " wrote nothing to " << opt.plot << "\n";
+        return kBadInput;
+    }
+    io.out << "wrote " << opt.plot << ": " << measured->rows.size() << " pairs at " << error.rows
+           << " distances, max |error| " << rounded(error.maxPct, 2) << " %, mean |error| "
+           << rounded(error.meanPct, 2) << " %\n";
+    return kMeasured;
+}
+
+} // namespace
+
+void addReportCommand(CLI::App& app, Action& action) {
+    auto opt = std::make_shared<ReportOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "report", "Plot a dataset's accuracy: area and error against the actual distance");
+    cmd->add_option("--dataset", opt->dataset,
+                    "Dataset folder with manifest.csv (left,right,actual_cm)")
+        ->required();
+    cmd->add_option("--plot", opt->plot, "PNG file to write (two panels)")->required();
+    cmd->add_option("--title", opt->title, "Figure title (default: folder name and errors)");
+    cmd->add_option("--size", opt->width, "Width in pixels (height is 10/9 of it)")
+        ->check(CLI::Range(300, 4000));
+    cmd->add_option("--gnuplot", opt->gnuplot, "The gnuplot program to run")->capture_default_str();
+    cmd->footer("Exit codes: 0 written, 2 usage, bad input, or gnuplot missing or failing.");
+    cmd->callback([opt, &action] {
+        opt->height = opt->width * 10 / 9;
+        action = [opt](Streams io) { return report(*opt, io); };
+    });
+}
+
+} // namespace rangefinder::cli
