@@ -45,7 +45,7 @@ std::optional<CameraModel> cameraPreset(std::string_view name) {
     if (name == "c270") {
         // fx = 562 px at 640x480 (59 degrees across): with an 8.2 cm disc, the focal length
         // at which our pipeline's areas match the thesis' Table 4.8 on average (fitted in
-        // tests/data/README.md; the thesis' C270 figure of about 554 px gives areas 2.8 %
+        // tests/data/README.md; the thesis' C270 figure of about 554 px gives areas 3 %
         // smaller). Mild barrel distortion.
         c.name = "c270";
         c.k1 = -0.04;
