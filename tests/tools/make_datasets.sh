@@ -1,0 +1,246 @@
+#!/usr/bin/env bash
+# Regenerates the recorded-frame datasets in tests/data/ with the stereo scene renderer.
+# Usage: tests/tools/make_datasets.sh [NAME...]   (default: all of them; BUILD_DIR=build)
+# Names: sample exp1 exp2 exp3 exp4 exp5 negatives calib calib_mixed. Same script, same bytes.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+build=${BUILD_DIR:-build}
+if [ ! -f "$build/CMakeCache.txt" ]; then
+    cmake -S . -B "$build" >/dev/null
+fi
+cmake --build "$build" -j2 --target render_stereo_scene rangefinder >/dev/null
+render=$build/tests/tools/render_stereo/render_stereo_scene
+rangefinder=$build/app/cli/rangefinder
+data=tests/data
+
+# The thesis' distances (Tables 4.1-4.15), and distances between them for calibration only.
+thesis_distances="25.0 27.5 30.0 32.5 35.0 37.5 40.0 42.5 45.0 47.5 50.0"
+calib_distances="26.25 28.75 31.25 33.75 36.25 38.75 41.25 43.75 46.25 48.75"
+# Exp. 4 and 5: the thesis' Random 1-3 (34, 39, 37 cm) and five more drawn once from 25-50 cm.
+random_distances="34.0 39.0 37.0 26.8 30.4 42.9 45.3 49.1"
+# A repeated capture: the disc is put back a little differently and the light flickers.
+jitter="--jitter-mm 0.5 --jitter-deg 0.5 --jitter-light 0.02"
+# The thesis' Exp. 3 and 5 rig: a C270 on the right, the "Standard USB Camera 5MP" on the left.
+mixed="--left-camera usb5mp --right-camera c270"
+# Exp. 4 and 5: the cameras were knocked a little on their mounts (the thesis blames this).
+knocked="--left-rotation-deg 1.2,-0.6,0.8 --right-rotation-deg -0.7,0.4,-0.5"
+
+# begin NAME HEADER: an empty dataset folder with the manifest's header line.
+begin() {
+    rm -rf "${data:?}/$1"
+    mkdir -p "$data/$1"
+    echo "$2" >"$data/$1/manifest.csv"
+    echo "make_datasets: $1" >&2
+}
+
+# series NAME SEED0 REPEATS "DISTANCES" OPTIONS...: REPEATS pairs at each distance, seeds
+# counting up from SEED0, every pair rendered with OPTIONS.
+series() {
+    local name=$1 seed=$2 repeats=$3 distances=$4
+    shift 4
+    begin "$name" "left,right,actual_cm,seed"
+    local z i stem
+    for z in $distances; do
+        for ((i = 1; i <= repeats; i++)); do
+            stem=$(printf '%scm_%02d' "$z" "$i")
+            "$render" --left "$data/$name/${stem}_left.jpg" --right "$data/$name/${stem}_right.jpg" \
+                --target-cm "$z" --seed "$seed" "$@"
+            echo "${stem}_left.jpg,${stem}_right.jpg,$z,$seed" >>"$data/$name/manifest.csv"
+            seed=$((seed + 1))
+        done
+    done
+}
+
+# readme NAME TITLE TEXT OPTIONS: the dataset's README.md with the exact command of its rows.
+readme() {
+    local name=$1 title=$2 text=$3 options=$4
+    local first
+    first=$(sed -n 2p "$data/$name/manifest.csv")
+    IFS=, read -r l r z s <<<"$first"
+    cat >"$data/$name/README.md" <<EOF
+# $name: $title
+
+$text
+
+Made by \`tests/tools/make_datasets.sh $name\` with the stereo scene renderer
+(\`tests/tools/render_stereo/\`, built as \`build/tests/tools/render_stereo/render_stereo_scene\`).
+Each row of \`manifest.csv\` is one run, with ACTUAL_CM and SEED from the row:
+
+    render_stereo_scene --left LEFT --right RIGHT --target-cm ACTUAL_CM --seed SEED \\
+        $options
+
+The first row, exactly:
+
+    render_stereo_scene --left $l --right $r --target-cm $z --seed $s $options
+
+Measure it: \`rangefinder measure --dataset tests/data/$name --table\`.
+EOF
+}
+
+# plot NAME: the dataset's accuracy figure, accuracy.png (needs gnuplot).
+plot() {
+    "$rangefinder" report --dataset "$data/$1" --plot "$data/$1/accuracy.png" >&2
+    echo "
+![accuracy of $1 with the thesis' cubic](accuracy.png)
+
+The figure: \`rangefinder report --dataset tests/data/$1 --plot tests/data/$1/accuracy.png\`." \
+        >>"$data/$1/README.md"
+}
+
+make_sample() {
+    begin sample "left,right,actual_cm,seed"
+    "$render" --left "$data/sample/left.png" --right "$data/sample/right.png" --target-cm 35 --seed 1
+    echo "left.png,right.png,35.0,1" >>"$data/sample/manifest.csv"
+    cat >"$data/sample/README.md" <<'EOF'
+# sample: one stereo pair at 35 cm, for the README's demo
+
+Two identical C270-like cameras 80 mm apart, the 8.2 cm ruby red disc centred between them
+35.0 cm away. Made by `tests/tools/make_datasets.sh sample`, exactly:
+
+    render_stereo_scene --left left.png --right right.png --target-cm 35 --seed 1
+
+Measure it: `rangefinder measure --left tests/data/sample/left.png --right tests/data/sample/right.png`.
+EOF
+}
+
+make_exp1() {
+    # The thesis' Exp. 1: the disc in front of one camera, then in front of the other; each
+    # row pairs the left camera's frame of the first placement with the right's of the second.
+    local name=exp1 seed=1000 z i stem
+    local options="$jitter"
+    begin "$name" "left,right,actual_cm,seed"
+    for z in $thesis_distances; do
+        for ((i = 1; i <= 2; i++)); do
+            stem=$(printf '%scm_%02d' "$z" "$i")
+            # shellcheck disable=SC2086
+            "$render" --left "$data/$name/${stem}_left.jpg" --target-offset-mm -40,0 \
+                --target-cm "$z" --seed "$seed" $options
+            # shellcheck disable=SC2086
+            "$render" --right "$data/$name/${stem}_right.jpg" --target-offset-mm 40,0 \
+                --target-cm "$z" --seed "$seed" $options
+            echo "${stem}_left.jpg,${stem}_right.jpg,$z,$seed" >>"$data/$name/manifest.csv"
+            seed=$((seed + 1))
+        done
+    done
+    cat >"$data/$name/README.md" <<EOF
+# exp1: two identical cameras, the target in front of each in turn (thesis Exp. 1)
+
+The disc is placed on the left camera's axis and the left frame taken, then on the right
+camera's axis and the right frame taken, at 25-50 cm in 2.5 cm steps, two captures each.
+
+Made by \`tests/tools/make_datasets.sh exp1\` with the stereo scene renderer
+(\`tests/tools/render_stereo/\`). Each row of \`manifest.csv\` is two runs, with ACTUAL_CM and
+SEED from the row:
+
+    render_stereo_scene --left LEFT --target-offset-mm -40,0 --target-cm ACTUAL_CM --seed SEED $options
+    render_stereo_scene --right RIGHT --target-offset-mm 40,0 --target-cm ACTUAL_CM --seed SEED $options
+
+Measure it: \`rangefinder measure --dataset tests/data/$name --table\`.
+EOF
+}
+
+make_exp2() {
+    # shellcheck disable=SC2086
+    series exp2 2000 6 "$thesis_distances" $jitter
+    readme exp2 "two identical cameras, the target centred between them (thesis Exp. 2)" \
+        "Two C270-like cameras 80 mm apart; the disc on the rig's centre line at 25-50 cm in 2.5 cm
+steps, six captures per distance (the thesis took ten), each with a little jitter." "$jitter"
+    plot exp2
+}
+
+make_exp3() {
+    # shellcheck disable=SC2086
+    series exp3 3000 6 "$thesis_distances" $mixed $jitter
+    readme exp3 "two different cameras, the target centred between them (thesis Exp. 3)" \
+        "A C270-like camera on the right and a \"Standard USB Camera 5MP\"-like one on the left
+(longer focal length, warmer white balance, softer, noisier): the left areas are about 1.75
+times the right ones (the thesis: 1.55-1.98). Otherwise as exp2." "$mixed $jitter"
+    plot exp3
+}
+
+make_exp4() {
+    # shellcheck disable=SC2086
+    series exp4 4000 3 "$random_distances" $knocked $jitter
+    readme exp4 "two identical cameras, random distances (thesis Exp. 4)" \
+        "The thesis' Random 1-3 (34, 39, 37 cm) and five more distances drawn once from 25-50 cm,
+three captures each, with both cameras knocked about a degree on their mounts." \
+        "$knocked $jitter"
+}
+
+make_exp5() {
+    # shellcheck disable=SC2086
+    series exp5 5000 3 "$random_distances" $mixed $knocked $jitter
+    readme exp5 "two different cameras, random distances (thesis Exp. 5)" \
+        "As exp4 with the cameras of exp3." "$mixed $knocked $jitter"
+}
+
+make_calib() {
+    # shellcheck disable=SC2086
+    series calib 6000 3 "$calib_distances" $jitter
+    readme calib "the exp2 rig at distances no scored set uses, for calibration" \
+        "Two C270-like cameras, the disc centred, at 26.25-48.75 cm (between the thesis' marks),
+three captures each. A model may be fitted on these frames; none is scored on them." "$jitter"
+    # shellcheck disable=SC2086
+    series calib_mixed 7000 3 "$calib_distances" $mixed $jitter
+    readme calib_mixed "the exp3 rig at distances no scored set uses, for calibration" \
+        "As calib with the cameras of exp3 (usb5mp left, c270 right)." "$mixed $jitter"
+}
+
+make_negatives() {
+    # One pair per case; `expect` is the status word the pipeline must answer with.
+    local name=negatives seed=8000
+    begin "$name" "left,right,actual_cm,seed,expect,case"
+    local cases=(
+        "no_target||empty|--no-target"
+        "no_target||orange_only|--no-target --object disc:x=0,y=0,z=350,d=82,colour=orange"
+        "no_target||dim_light|--target-cm 35 --light 0.45"
+        "target_cut_off|35.0|cut_off_bottom|--target-cm 35 --target-offset-mm 0,130"
+        "target_cut_off|30.0|cut_off_in_right_camera_only|--target-cm 30 --target-offset-mm -110,0"
+        "not_round||red_square|--no-target --object rect:x=0,y=0,z=350,w=72,h=72,roll=10"
+        "not_round||red_bar|--no-target --object rect:x=0,y=10,z=320,w=120,h=40"
+        "out_of_range|20.0|too_near|--target-cm 20"
+        "out_of_range|62.0|too_far|--target-cm 62"
+        "ok|35.0|orange_and_small_red_distractors|--target-cm 35 --object disc:x=-150,y=90,z=420,d=60,colour=orange --object rect:x=140,y=-90,z=330,w=25,h=18"
+        "ok|40.0|dim_but_measurable|--target-cm 40 --light 0.65"
+    )
+    local entry expect actual what options
+    {
+        echo "# negatives: scenes the pipeline must refuse (or, marked ok, measure anyway)"
+        echo
+        echo "One pair per case, two C270-like cameras 80 mm apart. \`expect\` in manifest.csv is"
+        echo "the status word \`rangefinder measure\` must answer; \`actual_cm\` is set where a"
+        echo "disc is there to measure. Made by \`tests/tools/make_datasets.sh negatives\`; each row,"
+        echo "exactly (\`render_stereo_scene\` is \`build/tests/tools/render_stereo/render_stereo_scene\`):"
+        echo
+    } >"$data/$name/README.md"
+    for entry in "${cases[@]}"; do
+        IFS='|' read -r expect actual what options <<<"$entry"
+        # shellcheck disable=SC2086
+        "$render" --left "$data/$name/${what}_left.jpg" --right "$data/$name/${what}_right.jpg" \
+            --seed "$seed" $options
+        echo "${what}_left.jpg,${what}_right.jpg,$actual,$seed,$expect,$what" \
+            >>"$data/$name/manifest.csv"
+        {
+            echo "- \`$what\` -> \`$expect\`:"
+            echo
+            echo "      render_stereo_scene --left ${what}_left.jpg --right ${what}_right.jpg --seed $seed $options"
+            echo
+        } >>"$data/$name/README.md"
+        seed=$((seed + 1))
+    done
+    echo "Measure it: \`rangefinder measure --dataset tests/data/$name\`." >>"$data/$name/README.md"
+}
+
+names=("$@")
+[ ${#names[@]} -gt 0 ] || names=(sample exp1 exp2 exp3 exp4 exp5 negatives calib)
+for n in "${names[@]}"; do
+    case $n in
+    sample | exp1 | exp2 | exp3 | exp4 | exp5 | negatives | calib) "make_$n" ;;
+    calib_mixed) make_calib ;;
+    *)
+        echo "make_datasets: unknown dataset '$n'" >&2
+        exit 2
+        ;;
+    esac
+done
+du -sh "$data" >&2
