@@ -1,0 +1,58 @@
+// Shared helpers of the recorded-frame tests: dataset paths, the CLI in-process, measuring.
+#pragma once
+
+#include <filesystem>
+#include <initializer_list>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "app/cli/cli.h"
+#include "app/cli/measure_dataset.h"
+#include "app/ranging/area_cubic_model.h"
+
+namespace rangefinder::datatest {
+
+inline std::filesystem::path dataDir(const std::string& name = {}) {
+    return std::filesystem::path(RANGEFINDER_TEST_DATA_DIR) / name;
+}
+
+struct CliResult {
+    int exitCode = -1;
+    std::string out, err;
+};
+
+// `rangefinder ARGS...` run in this process, exactly as main() would run it.
+inline CliResult runCli(std::initializer_list<std::string> args) {
+    std::vector<std::string> storage{"rangefinder"};
+    storage.insert(storage.end(), args.begin(), args.end());
+    std::vector<const char*> argv;
+    for (const std::string& a : storage)
+        argv.push_back(a.c_str());
+    std::ostringstream out, err;
+    CliResult r;
+    r.exitCode = cli::run(static_cast<int>(argv.size()), argv.data(), out, err);
+    r.out = out.str();
+    r.err = err.str();
+    return r;
+}
+
+// Every pair of a committed dataset, measured with the thesis' cubic (once per test binary).
+inline const cli::MeasuredDataset& measure(const std::string& name) {
+    static std::map<std::string, cli::MeasuredDataset> cache;
+    if (const auto it = cache.find(name); it != cache.end())
+        return it->second;
+    const ranging::AreaCubicModel model;
+    auto measured = cli::measureDataset(dataDir(name), model);
+    if (!measured) {
+        ADD_FAILURE() << measured.error();
+        static const cli::MeasuredDataset empty;
+        return empty;
+    }
+    return cache.emplace(name, std::move(*measured)).first->second;
+}
+
+} // namespace rangefinder::datatest

@@ -1,0 +1,175 @@
+// The accuracy report: the thesis' table from `measure --table` and the plot from `report`.
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "tests/data/data_support.h"
+
+namespace rangefinder::datatest {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        out.push_back(line);
+    return out;
+}
+
+std::vector<std::string> fields(const std::string& line) {
+    std::vector<std::string> out;
+    std::istringstream in(line);
+    for (std::string f; in >> f;)
+        out.push_back(f);
+    return out;
+}
+
+TEST(TheAccuracyTable, HasTheThesisColumnsAndOneRowPerDistance) {
+    const CliResult r = runCli({"measure", "--dataset", dataDir("exp2").string(), "--table"});
+    ASSERT_NE(r.exitCode, 2) << r.err;
+    const std::vector<std::string> table = lines(r.out);
+    ASSERT_EQ(table.size(), 1u + 11u + 1u); // header, 25..50 cm, the error line
+    for (const char* column : {"Actual(cm)", "Left area", "Right area", "Mean area", "Distance(cm)",
+                               "Error(%)", "s/sqrt(n)"})
+        EXPECT_NE(table[0].find(column), std::string::npos) << column;
+    for (int i = 0; i < 11; ++i) {
+        const std::vector<std::string> f = fields(table[1 + i]);
+        ASSERT_EQ(f.size(), 9u) << table[1 + i];
+        EXPECT_DOUBLE_EQ(std::stod(f[0]), 25.0 + 2.5 * i);
+        EXPECT_EQ(f[7], "6/6");
+    }
+    EXPECT_EQ(table.back().rfind("max |error| ", 0), 0u) << table.back();
+}
+
+TEST(TheAccuracyTable, AveragesTheRepeatsBeforeAskingTheModel) {
+    // Table 4.3 -> 4.4: the mean of the repeats' areas, then the distance of that mean.
+    const CliResult json = runCli({"measure", "--dataset", dataDir("exp2").string(), "--json"});
+    double left = 0, right = 0;
+    int n = 0;
+    for (const std::string& line : lines(json.out)) {
+        const auto j = nlohmann::json::parse(line);
+        if (j.contains("actual_cm") && j["actual_cm"] == 35.0) {
+            left += j["left"]["area"].get<double>();
+            right += j["right"]["area"].get<double>();
+            ++n;
+        }
+    }
+    ASSERT_EQ(n, 6);
+    const ranging::AreaCubicModel model;
+    const double meanArea = (left + right) / (2 * n);
+    const double distance = *model.distanceForArea(meanArea);
+    const CliResult r = runCli({"measure", "--dataset", dataDir("exp2").string(), "--table"});
+    const std::vector<std::string> f = fields(lines(r.out)[5]); // 25 27.5 30 32.5 [35]
+    ASSERT_EQ(f[0], "35.0");
+    EXPECT_NEAR(std::stod(f[1]), left / n, 0.05);
+    EXPECT_NEAR(std::stod(f[2]), right / n, 0.05);
+    EXPECT_NEAR(std::stod(f[3]), meanArea, 0.05);
+    EXPECT_NEAR(std::stod(f[4]), distance, 0.005);
+    EXPECT_NEAR(std::stod(f[5]), (distance - 35) / 35 * 100, 0.005);
+}
+
+TEST(TheAccuracyTable, KeepsEachRowWithoutAnActualDistanceApart) {
+    // Five negatives have no actual_cm; two unknown distances are not one distance.
+    const CliResult r = runCli({"measure", "--dataset", dataDir("negatives").string(), "--table"});
+    int unknown = 0;
+    for (const std::string& line : lines(r.out))
+        unknown += !line.empty() && fields(line)[0] == "-";
+    EXPECT_EQ(unknown, 5);
+}
+
+TEST(TheAccuracyTable, WritesADistanceWithTheDecimalsItNeeds) {
+    const CliResult r = runCli({"measure", "--dataset", dataDir("calib").string(), "--table"});
+    EXPECT_EQ(fields(lines(r.out)[1])[0], "26.25");
+    const CliResult t = runCli({"measure", "--dataset", dataDir("exp4").string(), "--table"});
+    EXPECT_EQ(fields(lines(t.out)[1])[0], "26.8");
+}
+
+class TheAccuracyReport : public ::testing::Test {
+protected:
+    TheAccuracyReport() {
+        std::string pattern = (fs::temp_directory_path() / "report-test-XXXXXX").string();
+        if (mkdtemp(pattern.data()))
+            dir_ = pattern;
+    }
+    ~TheAccuracyReport() override {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+    }
+    fs::path dir_;
+};
+
+// Pixels near an RGB colour (the plot's red: the model curve, the error line).
+int pixelsNear(const cv::Mat& bgr, cv::Vec3b rgb) {
+    cv::Mat mask;
+    const cv::Scalar c(rgb[2], rgb[1], rgb[0]);
+    cv::inRange(bgr, c - cv::Scalar::all(30), c + cv::Scalar::all(30), mask);
+    return cv::countNonZero(mask);
+}
+
+TEST_F(TheAccuracyReport, DrawsBothPanelsToAPng) {
+    const fs::path plot = dir_ / "exp2.png";
+    const CliResult r =
+        runCli({"report", "--dataset", dataDir("exp2").string(), "--plot", plot.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("66 pairs at 11 distances"), std::string::npos) << r.out;
+    const cv::Mat image = cv::imread(plot.string(), cv::IMREAD_COLOR);
+    ASSERT_FALSE(image.empty());
+    EXPECT_EQ(image.cols, 900);
+    EXPECT_EQ(image.rows, 1000);
+    const cv::Vec3b red(192, 57, 43);
+    EXPECT_GT(pixelsNear(image.rowRange(0, 500), red), 500);    // the model curve
+    EXPECT_GT(pixelsNear(image.rowRange(500, 1000), red), 500); // the error line
+}
+
+TEST_F(TheAccuracyReport, SaysSoWhenGnuplotIsMissing) {
+    const fs::path plot = dir_ / "p.png";
+    const CliResult r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
+                                plot.string(), "--gnuplot", "/nonexistent/gnuplot"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("cannot run /nonexistent/gnuplot"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("gnuplot-nox"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_FALSE(fs::exists(plot));
+}
+
+TEST_F(TheAccuracyReport, PassesOnGnuplotsFailure) {
+    const CliResult r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
+                                (dir_ / "p.png").string(), "--gnuplot", "false"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("false failed (exit 1)"), std::string::npos) << r.err;
+}
+
+TEST_F(TheAccuracyReport, SaysSoWhenItCannotWriteThePlot) {
+    const CliResult r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
+                                (dir_ / "no" / "such" / "dir.png").string()});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("No such file or directory"), std::string::npos) << r.err;
+}
+
+TEST_F(TheAccuracyReport, RefusesADatasetWithoutActualDistances) {
+    fs::copy_file(dataDir("sample") / "left.png", dir_ / "l.png");
+    fs::copy_file(dataDir("sample") / "right.png", dir_ / "r.png");
+    std::ofstream(dir_ / "manifest.csv") << "left,right,actual_cm\nl.png,r.png,\n";
+    const CliResult r =
+        runCli({"report", "--dataset", dir_.string(), "--plot", (dir_ / "p.png").string()});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("nothing to plot"), std::string::npos) << r.err;
+}
+
+TEST_F(TheAccuracyReport, NamesTheManifestLineOfABadPair) {
+    std::ofstream(dir_ / "manifest.csv") << "left,right,actual_cm\nmissing.png,r.png,30\n";
+    const CliResult r =
+        runCli({"report", "--dataset", dir_.string(), "--plot", (dir_ / "p.png").string()});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("manifest.csv:2: "), std::string::npos) << r.err;
+}
+
+} // namespace
+} // namespace rangefinder::datatest
