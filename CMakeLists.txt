@@ -15,6 +15,9 @@ option(RANGEFINDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSa
 option(BUILD_TESTING "Build the tests" ON)
 
 include(GNUInstallDirs)
+if(BUILD_TESTING)
+    enable_testing()
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
                     -Wunused -Woverloaded-virtual -Wformat=2
@@ -33,6 +36,7 @@ find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(spdlog 1.10 REQUIRED)
+find_package(tl-expected 1.0 REQUIRED)
 
 # Each folder is one library (or program) with its own CMakeLists.txt; a folder that does
 # not exist yet is simply not built.
@@ -47,6 +51,5 @@ foreach(folder IN LISTS RANGEFINDER_FOLDERS)
 endforeach()
 
 if(BUILD_TESTING)
-    enable_testing()
     add_subdirectory(tests)
 endif()

@@ -14,11 +14,13 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     app.name("rangefinder");
     app.set_version_flag("--version", "rangefinder " RANGEFINDER_VERSION);
     app.require_subcommand(1);
-    app.footer("Exit codes: 0 measured ok, 1 ran but not ok, 2 usage or bad input.");
+    app.footer(
+        "Exit codes: 0 measured ok, 1 ran but not ok, 2 usage or bad input, 78 bad settings.");
 
     Action action;
     addSolveCommand(app, action);
     addMeasureCommand(app, action);
+    addConfigCommand(app, action);
     addReportCommand(app, action);
 
     try {
@@ -27,8 +29,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
         return app.exit(e, out, err);
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e, out, err);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e, out, err);
+    } catch (const CLI::CallForVersion&) {
+        out << "rangefinder " RANGEFINDER_VERSION "\n";
+        return kMeasured;
     } catch (const CLI::ParseError& e) {
         app.exit(e, out, err);
         return kBadInput;
@@ -36,7 +39,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     try {
         return action ? action(Streams{out, err}) : kBadInput;
     } catch (const std::exception& e) {
-        err << "rangefinder: " << e.what() << "\n";
+        err << "rangefinder: error: " << e.what() << "\n";
         return kBadInput;
     }
 }

@@ -12,18 +12,19 @@ namespace rangefinder::cli {
 namespace {
 
 struct MeasureOptions {
-    std::string left, right, dataset;
+    std::string left, right, dataset, config;
     bool json = false;
     bool table = false;
 };
 
-int measureOne(const MeasureOptions& opt, Streams io, const ranging::DistanceModel& model) {
+int measureOne(const MeasureOptions& opt, Streams io, const config::Config& settings,
+               const ranging::DistanceModel& model) {
     auto images = loadPair(opt.left, opt.right);
     if (!images) {
         io.err << "rangefinder measure: " << images.error() << "\n";
         return kBadInput;
     }
-    vision::TargetDetector left, right;
+    vision::TargetDetector left(settings.vision), right(settings.vision);
     const ranging::PairReading pair =
         ranging::measurePair(left.detect(images->first), right.detect(images->second), model);
     if (opt.json)
@@ -33,8 +34,9 @@ int measureOne(const MeasureOptions& opt, Streams io, const ranging::DistanceMod
     return pair.status == ranging::Status::Ok ? kMeasured : kNotOk;
 }
 
-int runDataset(const MeasureOptions& opt, Streams io, const ranging::DistanceModel& model) {
-    auto measured = measureDataset(opt.dataset, model);
+int runDataset(const MeasureOptions& opt, Streams io, const config::Config& settings,
+               const ranging::DistanceModel& model) {
+    auto measured = measureDataset(opt.dataset, model, settings.vision);
     if (!measured) {
         io.err << "rangefinder measure: " << measured.error() << "\n";
         return kBadInput;
@@ -81,14 +83,24 @@ void addMeasureCommand(CLI::App& app, Action& action) {
     auto* table = cmd->add_flag("--table", opt->table,
                                 "With --dataset: the thesis' table, grouped by actual distance");
     json->excludes(table);
+    cmd->add_option("--config", opt->config,
+                    "Settings file (TOML): the same thresholds and model as the device");
     table->needs(dataset);
-    cmd->footer("Exit codes: 0 every pair ok, 1 some pair not ok, 2 usage or bad input.");
+    cmd->footer(
+        "Exit codes: 0 every pair ok, 1 some pair not ok, 2 usage or bad input, 78 bad settings.");
     cmd->callback([opt, &action] {
         if (opt->dataset.empty() && opt->left.empty())
             throw CLI::RequiredError("--left and --right, or --dataset");
         action = [opt](Streams io) {
-            const ranging::AreaCubicModel model;
-            return opt->dataset.empty() ? measureOne(*opt, io, model) : runDataset(*opt, io, model);
+            auto settings = loadConfigOption(opt->config);
+            if (!settings) {
+                io.err << "rangefinder measure: " << settings.error() << "\n";
+                return int(kBadConfig);
+            }
+            const ranging::AreaCubicModel model(ranging::Cubic{settings->ranging.cubic},
+                                                settings->ranging.span);
+            return opt->dataset.empty() ? measureOne(*opt, io, *settings, model)
+                                        : runDataset(*opt, io, *settings, model);
         };
     });
 }

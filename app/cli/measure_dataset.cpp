@@ -26,13 +26,14 @@ loadPair(const std::filesystem::path& left, const std::filesystem::path& right) 
 }
 
 tl::expected<MeasuredDataset, std::string> measureDataset(const std::filesystem::path& dir,
-                                                          const ranging::DistanceModel& model) {
+                                                          const ranging::DistanceModel& model,
+                                                          const vision::VisionSettings& settings) {
     auto dataset = drivers::readManifest(dir);
     if (!dataset)
         return tl::unexpected(dataset.error());
     MeasuredDataset measured{std::move(*dataset), {}};
     measured.rows.reserve(measured.dataset.rows.size());
-    vision::TargetDetector left, right;
+    vision::TargetDetector left(settings), right(settings);
     for (const drivers::DatasetRow& row : measured.dataset.rows) {
         auto images = loadPair(measured.dataset.leftPath(row), measured.dataset.rightPath(row));
         if (!images)

@@ -11,6 +11,7 @@
 
 #include "app/cli/output.h"
 #include "app/ranging/model.h"
+#include "app/vision/settings.h"
 #include "drivers/camera/dataset.h"
 
 namespace rangefinder::cli {
@@ -24,10 +25,11 @@ struct MeasuredDataset {
     std::vector<Row> rows; // one per manifest row, in order
 };
 
-// Reads the manifest and measures every pair with the default vision settings and `model`.
+// Reads the manifest and measures every pair with the vision settings and `model`.
 // Everything is measured before anything is returned: a bad row is an error naming the
 // manifest line, and the caller has printed nothing yet.
-tl::expected<MeasuredDataset, std::string> measureDataset(const std::filesystem::path& dir,
-                                                          const ranging::DistanceModel& model);
+tl::expected<MeasuredDataset, std::string>
+measureDataset(const std::filesystem::path& dir, const ranging::DistanceModel& model,
+               const vision::VisionSettings& settings = {});
 
 } // namespace rangefinder::cli

@@ -27,7 +27,7 @@ namespace rangefinder::cli {
 namespace {
 
 struct ReportOptions {
-    std::string dataset, plot, title;
+    std::string dataset, plot, title, config;
     std::string gnuplot = "gnuplot";
     int width = 900, height = 1000;
 };
@@ -169,8 +169,15 @@ int report(const ReportOptions& opt, Streams io) {
                << "\n";
         return kBadInput;
     }
-    const ranging::AreaCubicModel model;
-    auto measured = measureDataset(opt.dataset, model);
+    auto settings = loadConfigOption(opt.config);
+    if (!settings) {
+        io.err << "rangefinder report: " << settings.error() << "\n";
+        std::remove(opt.plot.c_str());
+        return kBadConfig;
+    }
+    const ranging::AreaCubicModel model(ranging::Cubic{settings->ranging.cubic},
+                                        settings->ranging.span);
+    auto measured = measureDataset(opt.dataset, model, settings->vision);
     if (!measured) {
         io.err << "rangefinder report: " << measured.error() << "\n";
         std::remove(opt.plot.c_str());
@@ -251,7 +258,10 @@ void addReportCommand(CLI::App& app, Action& action) {
     cmd->add_option("--size", opt->width, "Width in pixels (height is 10/9 of it)")
         ->check(CLI::Range(300, 4000));
     cmd->add_option("--gnuplot", opt->gnuplot, "The gnuplot program to run")->capture_default_str();
-    cmd->footer("Exit codes: 0 written, 2 usage, bad input, or gnuplot missing or failing.");
+    cmd->add_option("--config", opt->config,
+                    "Settings file (TOML): the same thresholds and model as the device");
+    cmd->footer("Exit codes: 0 written, 2 usage, bad input, or gnuplot missing or failing, 78 "
+                "bad settings.");
     cmd->callback([opt, &action] {
         opt->height = opt->width * 10 / 9;
         action = [opt](Streams io) { return report(*opt, io); };

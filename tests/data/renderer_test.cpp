@@ -13,28 +13,14 @@
 
 #include "tests/data/data_support.h"
 #include "tests/tools/render_stereo/renderer.h"
+#include "tests/unit/support/temp_dir.h"
 
 namespace rangefinder::datatest {
 namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
-public:
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "render-test-XXXXXX").string();
-        if (mkdtemp(pattern.data()))
-            path_ = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    fs::path operator/(const std::string& name) const { return path_ / name; }
-
-private:
-    fs::path path_;
-};
+using test::TempDir;
 
 std::string shellQuoted(const std::string& s) {
     std::string q = "'";

@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "tests/data/data_support.h"
+#include "tests/unit/support/temp_dir.h"
 
 namespace rangefinder::datatest {
 namespace {
@@ -92,16 +93,7 @@ TEST(TheAccuracyTable, WritesADistanceWithTheDecimalsItNeeds) {
 
 class TheAccuracyReport : public ::testing::Test {
 protected:
-    TheAccuracyReport() {
-        std::string pattern = (fs::temp_directory_path() / "report-test-XXXXXX").string();
-        if (mkdtemp(pattern.data()))
-            dir_ = pattern;
-    }
-    ~TheAccuracyReport() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-    fs::path dir_;
+    test::TempDir dir_;
 };
 
 // Pixels near an RGB colour (the plot's red: the model curve, the error line).
@@ -113,7 +105,7 @@ int pixelsNear(const cv::Mat& bgr, cv::Vec3b rgb) {
 }
 
 TEST_F(TheAccuracyReport, DrawsBothPanelsToAPng) {
-    const fs::path plot = dir_ / "exp2.png";
+    const fs::path plot = dir_.path() / "exp2.png";
     const CliResult r =
         runCli({"report", "--dataset", dataDir("exp2").string(), "--plot", plot.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -128,7 +120,7 @@ TEST_F(TheAccuracyReport, DrawsBothPanelsToAPng) {
 }
 
 TEST_F(TheAccuracyReport, SaysSoWhenGnuplotIsMissing) {
-    const fs::path plot = dir_ / "p.png";
+    const fs::path plot = dir_.path() / "p.png";
     const CliResult r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
                                 plot.string(), "--gnuplot", "/nonexistent/gnuplot"});
     EXPECT_EQ(r.exitCode, 2);
@@ -140,35 +132,44 @@ TEST_F(TheAccuracyReport, SaysSoWhenGnuplotIsMissing) {
 
 TEST_F(TheAccuracyReport, PassesOnGnuplotsFailure) {
     const CliResult r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
-                                (dir_ / "p.png").string(), "--gnuplot", "false"});
+                                (dir_.path() / "p.png").string(), "--gnuplot", "false"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("false failed (exit 1)"), std::string::npos) << r.err;
 }
 
 TEST_F(TheAccuracyReport, SaysSoWhenItCannotWriteThePlot) {
     const CliResult r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
-                                (dir_ / "no" / "such" / "dir.png").string()});
+                                (dir_.path() / "no" / "such" / "dir.png").string()});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("No such file or directory"), std::string::npos) << r.err;
 }
 
 TEST_F(TheAccuracyReport, RefusesADatasetWithoutActualDistances) {
-    fs::copy_file(dataDir("sample") / "left.png", dir_ / "l.png");
-    fs::copy_file(dataDir("sample") / "right.png", dir_ / "r.png");
-    std::ofstream(dir_ / "manifest.csv") << "left,right,actual_cm\nl.png,r.png,\n";
-    const CliResult r =
-        runCli({"report", "--dataset", dir_.string(), "--plot", (dir_ / "p.png").string()});
+    fs::copy_file(dataDir("sample") / "left.png", dir_.path() / "l.png");
+    fs::copy_file(dataDir("sample") / "right.png", dir_.path() / "r.png");
+    std::ofstream(dir_.path() / "manifest.csv") << "left,right,actual_cm\nl.png,r.png,\n";
+    const CliResult r = runCli(
+        {"report", "--dataset", dir_.path().string(), "--plot", (dir_.path() / "p.png").string()});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("nothing to plot"), std::string::npos) << r.err;
 }
 
 TEST_F(TheAccuracyReport, NamesTheManifestLineOfABadPair) {
-    std::ofstream(dir_ / "manifest.csv") << "left,right,actual_cm\nmissing.png,r.png,30\n";
-    const CliResult r =
-        runCli({"report", "--dataset", dir_.string(), "--plot", (dir_ / "p.png").string()});
+    std::ofstream(dir_.path() / "manifest.csv") << "left,right,actual_cm\nmissing.png,r.png,30\n";
+    const CliResult r = runCli(
+        {"report", "--dataset", dir_.path().string(), "--plot", (dir_.path() / "p.png").string()});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("manifest.csv:2: "), std::string::npos) << r.err;
+}
+
+TEST_F(TheAccuracyReport, RefusesBadSettingsWithTheConfigExitCode) {
+    const fs::path config = dir_.write("bad.toml", "vision = [unclosed\n");
+    const CliResult r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
+                                (dir_.path() / "p.png").string(), "--config", config.string()});
+    EXPECT_EQ(r.exitCode, 78);
+    EXPECT_NE(r.err.find("bad.toml"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_.path() / "p.png"));
 }
 
 } // namespace
