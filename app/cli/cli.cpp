@@ -24,6 +24,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addPressCommand(app, action);
     addListCamerasCommand(app, action);
     addHistoryCommand(app, action);
+    addReportCommand(app, action);
 
     try {
         app.parse(argc, argv);

@@ -24,6 +24,7 @@ void addSolveCommand(CLI::App& app, Action& action);
 void addMeasureCommand(CLI::App& app, Action& action);
 void addConfigCommand(CLI::App& app, Action& action);
 void addHistoryCommand(CLI::App& app, Action& action);
+void addReportCommand(CLI::App& app, Action& action);
 
 // The settings named by a --config option: the file, or the defaults when none is given.
 tl::expected<config::Config, std::string> loadConfigOption(const std::string& path);

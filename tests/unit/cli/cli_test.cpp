@@ -298,11 +298,13 @@ TEST_F(DatasetFixture, PrintsTheThesisTableGroupedByActualDistance) {
     const Outcome r = rangefinder({"measure", "--dataset", dir.path(), "--table"});
     EXPECT_EQ(r.code, kMeasured) << r.err;
     std::istringstream in(r.out);
-    std::string header, row1, row2, extra;
+    std::string header, row1, row2, error, extra;
     std::getline(in, header);
     std::getline(in, row1);
     std::getline(in, row2);
+    std::getline(in, error);
     EXPECT_FALSE(std::getline(in, extra));
+    EXPECT_THAT(error, HasSubstr("max |error| "));
     for (const char* column : {"Actual(cm)", "Left area", "Right area", "Mean area", "Distance(cm)",
                                "Error(%)", "s/sqrt(n)"})
         EXPECT_THAT(header, HasSubstr(column));
