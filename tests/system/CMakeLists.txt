@@ -1,0 +1,34 @@
+# The kernel rig (ctest label `system`): its tools, and rig.sh booting the Debian kernel in
+# QEMU with vivid, gpio-sim and i2c-stub to run every scenario in scenarios/.
+find_package(tl-expected REQUIRED)
+
+add_library(rig_v4l2 STATIC tools/v4l2_node.cpp)
+target_include_directories(rig_v4l2 PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rig_v4l2 PUBLIC rangefinder_sys tl::expected)
+
+# The feeder links no OpenCV (it starts in a fraction of a second in the guest); the
+# converter does the image decoding, on the host before the boot where it can.
+add_executable(rig_frame_feeder tools/frame_feeder.cpp)
+target_link_libraries(rig_frame_feeder PRIVATE rig_v4l2 CLI11::CLI11)
+
+add_executable(rig_frame_convert tools/frame_convert.cpp)
+target_link_libraries(rig_frame_convert PRIVATE rangefinder_camera CLI11::CLI11)
+
+add_executable(rig_frame_grab tools/frame_grab.cpp)
+target_link_libraries(rig_frame_grab PRIVATE rig_v4l2 CLI11::CLI11)
+
+add_executable(rig_i2c_send tools/i2c_send.cpp)
+target_link_libraries(rig_i2c_send PRIVATE rangefinder_sys CLI11::CLI11)
+
+add_executable(rig_notify_sink tools/notify_sink.cpp)
+target_link_libraries(rig_notify_sink PRIVATE CLI11::CLI11)
+
+add_executable(rig_make_frames tools/make_frames.cpp)
+target_link_libraries(rig_make_frames PRIVATE opencv_core opencv_imgcodecs CLI11::CLI11)
+
+# One QEMU boot runs every scenario. rig.sh keeps within --budget (the first run also builds
+# gpio-sim: 30-80 s here), so a hung guest is ended, and reported, before ctest's timeout.
+add_test(NAME system_rig
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rig.sh --build-dir ${PROJECT_BINARY_DIR}
+                 --budget 290)
+set_tests_properties(system_rig PROPERTIES LABELS system TIMEOUT 300 RUN_SERIAL TRUE)

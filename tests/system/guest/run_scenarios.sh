@@ -1,0 +1,75 @@
+#!/bin/bash
+# The kernel rig's guest program (run by /init in the chroot of the host root): prepares the
+# devices once, then runs each scenario in turn with a timeout, writing PASS/FAIL lines to
+# $RIG_OUT/results.txt and each scenario's output to $RIG_OUT/<scenario>/.
+set -u
+# shellcheck disable=SC1091 # written by rig.sh for each run; /init exported RIG_OUT
+. "$RIG_OUT/rig.env"
+export PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin
+export HOME=/root LANG=C.UTF-8
+guest_dir=$RIG_SOURCE_DIR/tests/system/guest
+. "$guest_dir/lib.sh"
+results=$RIG_OUT/results.txt
+: >"$results"
+
+# seconds since START (an $EPOCHREALTIME), to 0.1 s, without a fork
+since() {
+    local us=$((${EPOCHREALTIME/./} - ${1/./}))
+    printf '%d.%d' $((us / 1000000)) $((us % 1000000 / 100000))
+}
+read -r boot _ </proc/uptime
+echo "rig-timing boot $boot s (kernel start to the chroot)" | tee -a "$results"
+
+t=$EPOCHREALTIME
+if ! rig_devices_setup >"$RIG_OUT/setup.log" 2>&1; then
+    cat "$RIG_OUT/setup.log"
+    for s in $RIG_SCENARIOS; do
+        echo "FAIL $(basename "$s" .sh) (device setup failed: see setup.log)" | tee -a "$results"
+    done
+    exit 1
+fi
+echo "rig-timing device setup $(since "$t") s" | tee -a "$results"
+
+for s in $RIG_SCENARIOS; do
+    name=$(basename "$s" .sh)
+    export RIG_SCENARIO_DIR=$RIG_OUT/$name
+    mkdir -p "$RIG_SCENARIO_DIR"
+    t=$EPOCHREALTIME
+    reason=
+    skip=
+    . "$RIG_STATE/devices.env" # a scenario may have reloaded a device
+    if ! rig_devices_ensure >"$RIG_SCENARIO_DIR/ensure.log" 2>&1; then
+        reason="devices could not be restored: $(tail -n1 "$RIG_SCENARIO_DIR/ensure.log")"
+    else
+        rig_trace_clear
+        rig_trace_mark "scenario $name"
+        echo "--- $name"
+        timeout -k 3 "$RIG_SCENARIO_TIMEOUT" bash -c \
+            '. "$1"; . "$2"' _ "$guest_dir/lib.sh" "$s" 2>&1 | tee "$RIG_SCENARIO_DIR/output.log"
+        rc=${PIPESTATUS[0]}
+        rig_trace_save "$RIG_SCENARIO_DIR/trace.txt"
+        rig_stop_all
+        if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then
+            reason="timed out after $RIG_SCENARIO_TIMEOUT s"
+        elif [ "$rc" -eq 77 ] && [ -s "$RIG_SCENARIO_DIR/skipped" ]; then
+            skip=$(head -n1 "$RIG_SCENARIO_DIR/skipped")
+        elif [ -s "$RIG_SCENARIO_DIR/failed-checks" ]; then
+            reason="$(head -n1 "$RIG_SCENARIO_DIR/failed-checks")"
+            n=$(wc -l <"$RIG_SCENARIO_DIR/failed-checks")
+            [ "$n" -gt 1 ] && reason="$reason (and $((n - 1)) more)"
+        elif [ "$rc" -ne 0 ]; then
+            reason="exit status $rc"
+        fi
+    fi
+    took=$(since "$t")
+    if [ -n "$skip" ]; then
+        echo "SKIP $name (${took} s): $skip" | tee -a "$results"
+    elif [ -z "$reason" ]; then
+        echo "PASS $name (${took} s)" | tee -a "$results"
+    else
+        echo "FAIL $name (${took} s): $reason" | tee -a "$results"
+    fi
+done
+read -r total _ </proc/uptime
+echo "rig-timing guest total $total s" | tee -a "$results"
+sync
