@@ -20,6 +20,8 @@ rig_gpio_edges "$RIG_SCENARIO_DIR/edges.trace" | tee "$RIG_SCENARIO_DIR/edges.tx
 rig_check "the trace has the falling then the rising edge" \
     test "$(awk '{ printf "%s ", $2 }' "$RIG_SCENARIO_DIR/edges.txt")" = "0 1 "
 # gpiomon prints the kernel's event timestamps (CLOCK_MONOTONIC); the trace clock is "mono".
-rig_check "the trace's edge times are gpiomon's event times (within 1 ms)" \
-    awk 'NR == FNR { t[FNR] = $3 + $4 / 1e9; next } { d = $1 - t[FNR]; if (d < 0) d = -d; if (d > 0.001) bad = 1 }
+# They are taken microseconds apart, but TCG translates code the first time it runs, which
+# has been seen to put 2 ms between them: hence 10 ms.
+rig_check "the trace's edge times are gpiomon's event times (within 10 ms)" \
+    awk 'NR == FNR { t[FNR] = $3 + $4 / 1e9; next } { d = $1 - t[FNR]; if (d < 0) d = -d; if (d > 0.01) bad = 1 }
          END { exit bad || FNR != 2 }' "$RIG_SCENARIO_DIR/gpiomon.log" "$RIG_SCENARIO_DIR/edges.txt"

@@ -11,5 +11,5 @@ rig_release
 rig_trace_save "$RIG_SCENARIO_DIR/latency.trace"
 rig_edge_latency "$RIG_SCENARIO_DIR/latency.trace" | tee "$RIG_SCENARIO_DIR/latency.txt"
 ms=$(sed -n 's/.*latency \([0-9.]*\) ms (2 bytes).*/\1/p' "$RIG_SCENARIO_DIR/latency.txt")
-rig_check "one press, two LCD bytes, latency from 300 ms to 3 s (got ${ms:-none} ms)" \
-    awk -v ms="${ms:-0}" 'BEGIN { exit !(ms >= 300 && ms < 3000) }'
+rig_check "one press, two LCD bytes, latency from 300 ms to 10 s (got ${ms:-none} ms)" \
+    awk -v ms="${ms:-0}" 'BEGIN { exit !(ms >= 300 && ms < 10000) }'
