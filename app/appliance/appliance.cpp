@@ -188,12 +188,9 @@ void Appliance::complete(std::vector<Sample> samples, Time pressedAt, bool conti
 
     tl::expected<std::int64_t, SaveError> saved = tl::unexpected(SaveError{});
     if (save) {
-        saved = ports_.store.save(done); // committed before the screen says "saved"
-        if (!saved) {
-            if (pending_.size() >= settings_.maxPendingSaves)
-                pending_.pop_front();
-            pending_.push_back(done);
-        }
+        // Committed before the screen says "saved"; the store keeps what it could not save
+        // and retries it.
+        saved = ports_.store.save(done);
     }
 
     const ranging::Reading& r = done.reading;
@@ -312,14 +309,6 @@ void Appliance::onCameraBack(Side side) {
         enterReady();
 }
 
-void Appliance::retrySaves() {
-    while (!pending_.empty()) {
-        if (!ports_.store.save(pending_.front()))
-            return;
-        pending_.pop_front();
-    }
-}
-
 void Appliance::tick() {
     const Time t = now();
     if (gestures_.tick(t) == ui::Gesture::VeryLong) {
@@ -332,10 +321,6 @@ void Appliance::tick() {
         enterReady();
     if (job_ && t >= job_->deadline)
         finishJob();
-    if (!pending_.empty() && t - lastRetry_ >= settings_.saveRetry) {
-        lastRetry_ = t;
-        retrySaves();
-    }
     const bool idle = state_ == State::Ready || state_ == State::Showing;
     if (idle && settings_.idleTimeout.count() > 0 && !gestures_.held() &&
         t - lastActivity_ >= settings_.idleTimeout) {
@@ -357,8 +342,6 @@ std::optional<Time> Appliance::nextDeadline() const {
         consider(startedAt_ + settings_.splashTime);
     if (job_)
         consider(job_->deadline);
-    if (!pending_.empty())
-        consider(lastRetry_ + settings_.saveRetry);
     if ((state_ == State::Ready || state_ == State::Showing) && settings_.idleTimeout.count() > 0)
         consider(lastActivity_ + settings_.idleTimeout);
     return next;

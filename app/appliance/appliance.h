@@ -39,7 +39,7 @@ public:
     void onCameraLost(Side side, std::string_view why);
     void onCameraBack(Side side);
     // Runs what is due at the clock's now: splash end, measuring timeout, the very-long
-    // press, idle sleep, retrying unsaved readings.
+    // press, idle sleep.
     void tick();
     // When tick() next has work; the event loop arms a timer for it.
     std::optional<Time> nextDeadline() const;
@@ -47,7 +47,6 @@ public:
     State state() const { return state_; }
     bool continuous() const { return continuous_; }
     const ui::Lines& screen() const { return shown_; }
-    std::size_t pendingSaves() const { return pending_.size(); }
     const ApplianceSettings& settings() const { return settings_; }
 
 private:
@@ -70,7 +69,6 @@ private:
     void showLost();
     void toggleContinuous(bool wasContinuous);
     void powerOff();
-    void retrySaves();
     bool anyLost() const { return lost_[0] || lost_[1]; }
     std::vector<Sample> lastSamples(std::size_t n) const;
 
@@ -86,10 +84,8 @@ private:
     Time startedAt_{0};
     Time lastActivity_{0};
     Time lastLiveShow_{0};
-    Time lastRetry_{0};
     std::optional<Job> job_;
     std::deque<Sample> ring_;
-    std::deque<Completed> pending_;
     ui::Lines shown_;
 };
 

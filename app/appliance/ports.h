@@ -67,7 +67,8 @@ public:
 class Store {
 public:
     virtual ~Store() = default;
-    // Commits the reading durably; the id of its history row.
+    // Commits the reading durably and returns the id of its history row. A reading it
+    // cannot save (disk full) it keeps and saves later, before newer ones.
     virtual tl::expected<std::int64_t, SaveError> save(const Completed& reading) = 0;
 };
 

@@ -24,8 +24,6 @@ struct ApplianceSettings {
     std::chrono::seconds idleTimeout{120}; // 0: never sleep
     std::chrono::milliseconds continuousRefresh{250};
     std::size_t continuousWindow = 10;
-    std::chrono::seconds saveRetry{30};
-    std::size_t maxPendingSaves = 200;
     ui::GestureSettings gestures;
     ui::Layout layout;
     ui::Units units = ui::Units::Centimetres;

@@ -119,6 +119,27 @@ public:
         }
     }
 
+    void integers(const std::string& key, std::array<int, 8>& fields, long lo, long hi,
+                  const std::string&) override {
+        const toml::node* node = find(key);
+        if (!node)
+            return;
+        const toml::array* array = node->as_array();
+        const std::string want =
+            "expected an array of " + std::to_string(fields.size()) + " integers " + range(lo, hi);
+        if (!array || array->size() != fields.size())
+            return fail(*node, full(key), want);
+        std::array<int, 8> values{};
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+            const toml::node& item = (*array)[i];
+            if (!item.is_integer() || item.as_integer()->get() < lo ||
+                item.as_integer()->get() > hi)
+                return fail(*node, full(key), want);
+            values[i] = static_cast<int>(item.as_integer()->get());
+        }
+        fields = values;
+    }
+
     void choice(const std::string& key, int& index, const std::vector<std::string>& words,
                 const std::string&) override {
         const toml::node* node = find(key);
@@ -246,6 +267,14 @@ public:
             out_ << (i ? ", " : "") << formatNumber(*fields[i]);
         out_ << "]\n";
     }
+    void integers(const std::string& key, std::array<int, 8>& fields, long lo, long hi,
+                  const std::string& doc) override {
+        comment(doc + " (" + std::to_string(lo) + ".." + std::to_string(hi) + " each)");
+        out_ << key << " = [";
+        for (std::size_t i = 0; i < fields.size(); ++i)
+            out_ << (i ? ", " : "") << fields[i];
+        out_ << "]\n";
+    }
     void choice(const std::string& key, int& index, const std::vector<std::string>& words,
                 const std::string& doc) override {
         std::string list;
@@ -286,6 +315,10 @@ tl::expected<Config, std::string> parse(std::string_view text, const std::string
             loader.failKey("ranging.span_min_cm: must be less than ranging.span_max_cm");
         else if (config.appliance.gestures.veryLongPress <= config.appliance.gestures.longPress)
             loader.failKey("measure.very_long_press_ms: must be longer than long_press_ms");
+        else if (std::set<int>(config.lcd.pins.begin(), config.lcd.pins.end()).size() != 8)
+            loader.failKey("lcd.pins: every PCF8574 bit may drive only one pin");
+        else if (config.cameras.source == CameraSource::Replay && config.cameras.dataset.empty())
+            loader.failKey("cameras.source: \"replay\" needs cameras.dataset");
         else if (!log::validLevels(config.log.levels))
             loader.failKey("log.levels: \"" + config.log.levels +
                            "\" is not a level spec like \"info\" or \"warn,Camera=debug\"");
@@ -306,6 +339,13 @@ tl::expected<Config, std::string> load(const std::filesystem::path& path) {
     if (in.bad())
         return tl::unexpected(path.string() + ": read error: " + std::strerror(errno));
     return parse(text.str(), path.string());
+}
+
+std::string effective(const Config& config) {
+    Config copy = config;
+    ExampleWriter writer;
+    describe(copy, writer);
+    return "# rangefinder settings in effect\n" + writer.str();
 }
 
 std::string example() {

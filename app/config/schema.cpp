@@ -72,10 +72,66 @@ void describe(Config& c, Binder& b) {
     b.section("history", "Where readings are stored (SQLite).");
     b.text("path", c.history.path,
            "database file; empty: $STATE_DIRECTORY/history.db or /var/lib/rangefinder/history.db");
-    b.duration("retry_s", a.saveRetry, 1, 3600, "retry unsaved readings (disk full) this often");
+    b.duration("retry_s", c.history.retry, 1, 3600,
+               "retry unsaved readings (disk full) this often");
 
     b.section("record", "Recorded frames (datasets in the manifest.csv format).");
     b.text("dir", c.record.dir, "folder for recordings; empty: $STATE_DIRECTORY/recordings");
+
+    CameraSettings& cam = c.cameras;
+    b.section("cameras", "The two cameras (left and right as seen from behind the device).");
+    b.enumeration("source", cam.source,
+                  Choices<CameraSource>{{"v4l2", CameraSource::V4l2},
+                                        {"libcamera", CameraSource::Libcamera},
+                                        {"replay", CameraSource::Replay}},
+                  "v4l2: USB (UVC) cameras; libcamera: CSI modules; replay: a recorded dataset");
+    b.text("left", cam.left,
+           "left camera: /dev/videoN, /dev/v4l/by-id/..., /dev/v4l/by-path/..., a udev link\n"
+           "or usb:PORT (see `rangefinder list-cameras`); libcamera: its id");
+    b.text("right", cam.right, "right camera, as left");
+    b.text("dataset", cam.dataset, "replay: the dataset folder (manifest.csv) to play");
+    b.integer("width", cam.width, 160, 4096, "frame width the model was calibrated on");
+    b.integer("height", cam.height, 120, 4096, "frame height");
+    b.number("fps", cam.fps, 0, 240, "frame rate asked of the cameras (0: the driver's)");
+    b.enumeration(
+        "format", cam.format,
+        Choices<PixelEncoding>{{"yuyv", PixelEncoding::Yuyv}, {"mjpeg", PixelEncoding::Mjpeg}},
+        "pixel format; yuyv falls back to mjpeg when USB bandwidth is short");
+    b.integer("input", cam.input, -1, 64, "V4L2 input to select first (-1: leave it)");
+    b.integer("exposure", cam.exposure, 0, 100000,
+              "fixed exposure (UVC: 100 us units); 0: automatic");
+    b.integer("white_balance", cam.whiteBalance, 0, 10000, "fixed white balance, K; 0: auto");
+    b.number("max_skew_ms", cam.maxSkewMs, 0, 1000,
+             "most time between the two frames of a pair (0: half a frame period)");
+    b.integer("retry_ms", cam.retryMs, 50, 60000, "how often a lost camera is reopened");
+
+    ButtonSettings& btn = c.button;
+    b.section("button", "The trigger.");
+    b.boolean("gpio", btn.gpio, "read the trigger from a GPIO line (libgpiod)");
+    b.text("chip", btn.chip, "GPIO chip name, path or label; empty: the Pi header's chip");
+    b.text("line", btn.line, "line offset (BCM number) or name");
+    b.boolean("active_low", btn.activeLow, "pressed pulls the line to ground (pull-up on)");
+    b.integer("debounce_ms", btn.debounceMs, 0, 500, "software debounce");
+    b.boolean("keyboard", btn.keyboard, "also take space/Enter (l: long) on the terminal");
+    b.boolean("socket", btn.socket, "accept `rangefinder press` on the control socket");
+    b.text("socket_path", btn.socketPath, "control socket; empty: $RUNTIME_DIRECTORY/control.sock");
+
+    LcdSettings& lcd = c.lcd;
+    b.section("lcd", "The character display.");
+    b.enumeration("driver", lcd.driver,
+                  Choices<DisplayDriver>{{"hd44780", DisplayDriver::Hd44780},
+                                         {"terminal", DisplayDriver::Terminal},
+                                         {"none", DisplayDriver::None}},
+                  "hd44780: I2C LCD (PCF8574 backpack); terminal: draw it on stdout");
+    b.text("device", lcd.device, "I2C bus");
+    b.integer("address", lcd.address, 0x03, 0x77, "I2C address (0x27; PCF8574A: 0x3F)");
+    b.integers("pins", lcd.pins, 0, 7, "PCF8574 bits of RS, RW, EN, backlight, D4, D5, D6, D7");
+    b.boolean("backlight_active_low", lcd.backlightActiveLow, "backlight on when its bit is 0");
+    b.boolean("keep_open", lcd.keepOpen, "keep the I2C bus open between updates");
+
+    b.section("service", "Running under systemd.");
+    b.integer("stall_s", c.service.stallS, 1, 600,
+              "a capture thread silent this long withholds the watchdog keep-alive");
 
     b.section("log", "Logging.");
     b.text("levels", c.log.levels,

@@ -1,6 +1,7 @@
 // The settings schema: every config key bound to its field, with type, range and meaning.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <functional>
 #include <optional>
@@ -28,6 +29,8 @@ public:
     virtual void text(const std::string& key, std::string& field, const std::string& doc) = 0;
     virtual void numbers(const std::string& key, std::vector<double*> fields,
                          const std::string& doc) = 0;
+    virtual void integers(const std::string& key, std::array<int, 8>& fields, long lo, long hi,
+                          const std::string& doc) = 0;
     // An enumeration: the field is set from the word's index into `words`.
     virtual void choice(const std::string& key, int& index, const std::vector<std::string>& words,
                         const std::string& doc) = 0;

@@ -17,18 +17,21 @@ spdlog::sink_ptr gSink;
 spdlog::sink_ptr makeSink(Sink sink) {
     if (sink == Sink::Journal) {
         // The identifier stays the program's; the category leads the message text.
-        auto journal = std::make_shared<spdlog::sinks::systemd_sink_mt>("rangefinderd", true);
-        journal->set_pattern("%n: %v");
-        return journal;
+        return std::make_shared<spdlog::sinks::systemd_sink_mt>("rangefinderd", true);
     }
-    auto err = std::make_shared<spdlog::sinks::stderr_sink_mt>();
-    err->set_pattern("%H:%M:%S.%e %^%l%$ %n: %v");
-    return err;
+    return std::make_shared<spdlog::sinks::stderr_sink_mt>();
+}
+
+// The journal stamps and ranks entries itself; a terminal wants both in the line.
+void usePattern(Sink sink) {
+    spdlog::set_pattern(sink == Sink::Journal ? "%n: %v" : "%H:%M:%S.%e %l %n: %v");
 }
 
 spdlog::sink_ptr currentSink() {
-    if (!gSink)
+    if (!gSink) {
         gSink = makeSink(Sink::Stderr);
+        usePattern(Sink::Stderr);
+    }
     return gSink;
 }
 
@@ -71,6 +74,7 @@ bool configure(Sink sink, std::string_view levels) {
     gSink = makeSink(sink);
     spdlog::apply_all(
         [](const std::shared_ptr<spdlog::logger>& logger) { logger->sinks().assign(1, gSink); });
+    usePattern(sink);
     if (!levels.empty())
         spdlog::cfg::helpers::load_levels(std::string(levels));
     return true;

@@ -10,8 +10,11 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <utility>
 
+#include <fcntl.h>
 #include <opencv2/imgcodecs.hpp>
+#include <unistd.h>
 
 namespace rangefinder::drivers {
 namespace {
@@ -156,6 +159,95 @@ tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir
     if (in.bad())
         return tl::unexpected(where + ": read error: " + std::strerror(errno));
     return ds;
+}
+
+namespace {
+
+std::string csvField(const std::string& text) {
+    if (text.find_first_of(",\"\n\r") == std::string::npos)
+        return text;
+    std::string q = "\"";
+    for (const char c : text)
+        q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
+bool syncFile(const std::filesystem::path& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return false;
+    const bool ok = ::fsync(fd) == 0;
+    ::close(fd);
+    return ok;
+}
+
+} // namespace
+
+tl::expected<DatasetWriter, std::string> DatasetWriter::open(const std::filesystem::path& dir,
+                                                             std::vector<std::string> extra) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec)
+        return tl::unexpected(dir.string() + ": cannot create: " + ec.message());
+    std::string header = "left,right,actual_cm";
+    for (const auto& e : extra)
+        header += "," + csvField(e);
+    const auto manifest = dir / "manifest.csv";
+    if (!std::filesystem::exists(manifest)) {
+        std::ofstream out(manifest);
+        out << header << "\n";
+        if (!out.flush())
+            return tl::unexpected(manifest.string() + ": cannot write: " + std::strerror(errno));
+        return DatasetWriter(dir, std::move(extra), 1);
+    }
+    auto existing = readManifest(dir);
+    if (!existing)
+        return tl::unexpected(existing.error());
+    std::vector<std::string> want{"left", "right", "actual_cm"};
+    want.insert(want.end(), extra.begin(), extra.end());
+    if (existing->columns != want)
+        return tl::unexpected(manifest.string() + ":1: header is not '" + header +
+                              "': record into a new folder");
+    return DatasetWriter(dir, std::move(extra), static_cast<int>(existing->rows.size()) + 1);
+}
+
+tl::expected<std::filesystem::path, std::string>
+DatasetWriter::add(const cv::Mat& left, const cv::Mat& right, std::optional<double> actualCm,
+                   const std::vector<std::string>& extra) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d.png", next_);
+    const std::string leftName = std::string("left_") + name;
+    const std::string rightName = std::string("right_") + name;
+    for (const auto& [file, image] : {std::pair{leftName, &left}, std::pair{rightName, &right}}) {
+        const auto path = dir_ / file;
+        bool written = false;
+        try {
+            written = cv::imwrite(path.string(), *image);
+        } catch (const cv::Exception& e) {
+            return tl::unexpected(path.string() + ": cannot write: " + e.what());
+        }
+        if (!written || !syncFile(path))
+            return tl::unexpected(path.string() + ": cannot write: " + std::strerror(errno));
+    }
+    std::string row = leftName + "," + rightName + ",";
+    if (actualCm) {
+        char num[32];
+        std::snprintf(num, sizeof num, "%g", *actualCm);
+        row += num;
+    }
+    for (std::size_t i = 0; i < extra_.size(); ++i)
+        row += "," + (i < extra.size() ? csvField(extra[i]) : std::string());
+    const auto manifest = dir_ / "manifest.csv";
+    {
+        std::ofstream out(manifest, std::ios::app);
+        out << row << "\n";
+        if (!out.flush())
+            return tl::unexpected(manifest.string() + ": cannot append: " + std::strerror(errno));
+    }
+    if (!syncFile(manifest))
+        return tl::unexpected(manifest.string() + ": fsync: " + std::strerror(errno));
+    ++next_;
+    return dir_ / leftName;
 }
 
 tl::expected<cv::Mat, std::string> loadImage(const std::filesystem::path& path) {

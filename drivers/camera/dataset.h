@@ -41,6 +41,34 @@ tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir
 // (no IEND chunk / no end-of-image marker), one that does not decode, and a 0x0 image.
 tl::expected<cv::Mat, std::string> loadImage(const std::filesystem::path& path);
 
+// Adds frame pairs to a dataset folder: PNGs named left_000001.png / right_000001.png and a
+// row each in manifest.csv (header `left,right,actual_cm` plus the extra columns), so
+// recordings from the device are test data like the bundled ones. Each row is flushed and
+// fsync'd with its images before add() returns: a power cut loses at most the pair being
+// written.
+class DatasetWriter {
+public:
+    // Creates the folder and its manifest, or continues an existing dataset whose header is
+    // exactly left,right,actual_cm followed by `extra`.
+    static tl::expected<DatasetWriter, std::string> open(const std::filesystem::path& dir,
+                                                         std::vector<std::string> extra = {});
+
+    tl::expected<std::filesystem::path, std::string>
+    add(const cv::Mat& left, const cv::Mat& right, std::optional<double> actualCm,
+        const std::vector<std::string>& extra = {});
+
+    const std::filesystem::path& dir() const { return dir_; }
+    int rows() const { return next_ - 1; }
+
+private:
+    DatasetWriter(std::filesystem::path dir, std::vector<std::string> extra, int next)
+        : dir_(std::move(dir)), extra_(std::move(extra)), next_(next) {}
+
+    std::filesystem::path dir_;
+    std::vector<std::string> extra_;
+    int next_ = 1;
+};
+
 // Splits one CSV line into fields (RFC 4180 quotes, "" inside quotes is a quote).
 // nullopt on an unterminated quote.
 std::optional<std::vector<std::string>> splitCsvLine(const std::string& line);

@@ -19,7 +19,8 @@ TerminalDisplay TerminalDisplay::onStdout(int columns, int rows) {
 tl::expected<void, std::string> TerminalDisplay::open() {
     std::fill(cells_.begin(), cells_.end(), ' ');
     drawn_ = false;
-    draw();
+    if (ansi_) // a log or a pipe gets screens, not the blank glass
+        draw();
     return {};
 }
 
@@ -45,7 +46,7 @@ tl::expected<void, std::string> TerminalDisplay::defineGlyph(int slot,
     if (slot < 0 || slot > 7)
         return tl::unexpected("terminal: glyph slot " + std::to_string(slot) + " is not 0-7");
     fallbacks_[static_cast<std::size_t>(slot)] = std::string(fallback);
-    if (drawn_)
+    if (drawn_ && ansi_)
         draw(); // cells showing the slot change with it, as on the LCD
     return {};
 }
@@ -67,11 +68,9 @@ std::string TerminalDisplay::render(std::uint8_t code) const {
 void TerminalDisplay::draw() {
     const std::string border = "+" + std::string(static_cast<std::size_t>(columns_), '-') + "+";
     std::string text;
-    if (ansi_) {
-        if (drawn_)
-            text += "\x1b[" + std::to_string(rows_ + 2) + "F"; // back to the box's first line
-        text += border + "\x1b[K\n";
-    }
+    if (ansi_ && drawn_)
+        text += "\x1b[" + std::to_string(rows_ + 2) + "F"; // back to the box's first line
+    text += border + (ansi_ ? "\x1b[K\n" : "\n");
     for (int row = 0; row < rows_; ++row) {
         text += '|';
         if (ansi_ && !backlight_)
@@ -82,8 +81,7 @@ void TerminalDisplay::draw() {
             text += "\x1b[22m";
         text += ansi_ ? "|\x1b[K\n" : "|\n";
     }
-    if (ansi_)
-        text += border + "\x1b[K\n";
+    text += border + (ansi_ ? "\x1b[K\n" : "\n");
     out_ << text << std::flush;
     drawn_ = true;
 }

@@ -328,14 +328,11 @@ TEST_F(AnAppliance, AFullDiskIsShownAndMeasuringGoesOn) {
     EXPECT_THAT(lcd()[0], StartsWith("32.6 cm"));
     EXPECT_EQ(lcd()[0].back(), ui::kUnsaved);
     EXPECT_THAT(lcd()[1], HasSubstr("disk full"));
-    EXPECT_EQ(app->pendingSaves(), 1u);
     stream(30);
+    store.failing.reset(); // space freed: measuring went on
     press();
-    EXPECT_EQ(app->pendingSaves(), 2u);
-    store.failing.reset(); // space freed
-    advance(settings.saveRetry);
-    EXPECT_EQ(app->pendingSaves(), 0u);
-    EXPECT_EQ(store.saved.size(), 2u);
+    EXPECT_EQ(lcd()[0].back(), ui::kSaved);
+    EXPECT_EQ(store.saved.size(), 1u);
 }
 
 TEST_F(AnAppliance, TellsTheServiceManagerWhatItIsDoing) {

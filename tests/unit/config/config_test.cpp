@@ -130,6 +130,19 @@ TEST(TheExample, DocumentsEveryKey) {
         EXPECT_THAT(text, HasSubstr(std::string("\n") + key + " = ")) << key;
 }
 
+TEST(TheEffectiveSettings, ParseBackToTheSameValues) {
+    auto c = parse("[vision]\nsat_min = 120\n[display]\nunits = \"in\"\n", "rf.toml");
+    ASSERT_TRUE(c) << c.error();
+    c->cameras.source = CameraSource::Replay; // an override made after reading the file
+    c->cameras.dataset = "/data/x";
+    auto back = parse(effective(*c), "effective");
+    ASSERT_TRUE(back) << back.error();
+    EXPECT_EQ(back->vision.red.satMin, 120);
+    EXPECT_EQ(back->appliance.units, ui::Units::Inches);
+    EXPECT_EQ(back->cameras.source, CameraSource::Replay);
+    EXPECT_EQ(back->cameras.dataset, "/data/x");
+}
+
 TEST(TheInstalledConfigFile, IsExactlyTheGeneratedExample) {
     std::ifstream in(std::string(RANGEFINDER_SOURCE_DIR) + "/app/config/rangefinder.toml");
     ASSERT_TRUE(in);

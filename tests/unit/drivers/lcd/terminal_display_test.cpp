@@ -13,12 +13,15 @@ namespace {
 using testing::HasSubstr;
 using testing::Not;
 
-TEST(ATerminalDisplay, PrintsTheRowsBetweenBarsWhenNotATerminal) {
+TEST(ATerminalDisplay, PrintsEachScreenAsABoxWhenNotATerminal) {
     std::ostringstream out;
     TerminalDisplay display(out, false);
+    ASSERT_TRUE(display.open());
     ASSERT_TRUE(display.defineGlyph(0, kPlusMinus.rows, kPlusMinus.fallback));
+    EXPECT_EQ(out.str(), ""); // a log gets screens, not the blank glass or glyph loads
     ASSERT_TRUE(display.show({std::string("37.4 cm ") + '\x00' + "0.2", "READY"}));
-    EXPECT_EQ(out.str(), "|37.4 cm ±0.2    |\n|READY           |\n");
+    EXPECT_EQ(out.str(), "+----------------+\n|37.4 cm ±0.2    |\n|READY           |\n"
+                         "+----------------+\n");
     EXPECT_THAT(out.str(), Not(HasSubstr("\x1b")));
 }
 
@@ -56,8 +59,12 @@ TEST(ATerminalDisplay, DrawsA20x4BoxAndAnUndefinedGlyphAsAQuestionMark) {
     TerminalDisplay display(out, false, 20, 4);
     ASSERT_TRUE(display.show({std::string(1, '\x02'), "b", "c", "d"}));
     EXPECT_EQ(display.rows(), 4);
-    EXPECT_EQ(out.str(), "|?                   |\n|b                   |\n|c                   |\n"
-                         "|d                   |\n");
+    const std::string border = "+" + std::string(20, '-') + "+\n";
+    EXPECT_EQ(out.str(),
+              border +
+                  "|?                   |\n|b                   |\n|c                   |\n"
+                  "|d                   |\n" +
+                  border);
 }
 
 } // namespace

@@ -1,0 +1,17 @@
+# rangefinderd: the daemon (a library of its parts, tested; a thin main) under systemd.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+
+add_library(rangefinder_daemon daemon.cpp camera_worker.cpp devices.cpp event_loop.cpp
+            history_store.cpp lcd_screen.cpp recorder.cpp service.cpp)
+target_include_directories(rangefinder_daemon PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rangefinder_daemon
+    PUBLIC rangefinder_appliance rangefinder_config rangefinder_history rangefinder_camera
+           rangefinder_gpio rangefinder_lcd rangefinder_ui
+    PRIVATE rangefinder_log PkgConfig::SYSTEMD opencv_imgproc)
+target_compile_definitions(rangefinder_daemon PRIVATE RANGEFINDER_VERSION="${PROJECT_VERSION}")
+
+add_executable(rangefinderd main.cpp)
+target_link_libraries(rangefinderd PRIVATE rangefinder_daemon CLI11::CLI11)
+target_compile_definitions(rangefinderd PRIVATE RANGEFINDER_VERSION="${PROJECT_VERSION}")
+install(TARGETS rangefinderd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

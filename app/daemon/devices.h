@@ -1,0 +1,39 @@
+// The devices the settings ask for: the camera pair, the trigger sources, the display and
+// the distance model. Shared by the daemon and `rangefinder record`.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <tl/expected.hpp>
+
+#include "app/config/config.h"
+#include "app/ranging/model.h"
+#include "drivers/camera/stereo_source.h"
+#include "drivers/gpio/button.h"
+#include "drivers/lcd/char_display.h"
+
+namespace rangefinder::daemon {
+
+// Both cameras (V4L2, libcamera or a replayed dataset) behind one StereoSource; nothing is
+// opened until it starts.
+tl::expected<std::unique_ptr<drivers::StereoSource>, std::string>
+makeStereo(const config::Config& config);
+
+// The GPIO line, the control socket and (when asked and stdin is a terminal) the keyboard.
+std::vector<std::unique_ptr<drivers::Button>> makeButtons(const config::Config& config);
+
+// The HD44780 on I2C, the terminal stand-in, or nothing.
+std::unique_ptr<drivers::CharDisplay> makeDisplay(const config::Config& config);
+
+// The distance model of the settings: the area cubic and its span.
+std::unique_ptr<ranging::DistanceModel> makeModel(const config::Config& config);
+
+// Where the history and recordings go: the setting, else $STATE_DIRECTORY, else
+// /var/lib/rangefinder.
+std::filesystem::path historyPath(const config::Config& config);
+std::filesystem::path recordDir(const config::Config& config);
+
+} // namespace rangefinder::daemon
