@@ -3,6 +3,8 @@
 
 #include <thread>
 
+#include "app/log/log.h"
+
 namespace rangefinder::drivers {
 
 bool Reopener::opened() {
@@ -36,8 +38,15 @@ Reopener::ready(std::chrono::steady_clock::time_point deadline, const std::strin
         return FrameError{FrameErrorKind::Lost, lastError_};
     }
     std::this_thread::sleep_until(due);
-    if (auto r = reopen(); !r)
+    const std::string previous = lastError_;
+    if (auto r = reopen(); !r) {
+        // Each new reason once (a camera unplugged for an hour is one line, not thousands),
+        // so a reopen that fails differently, e.g. at VIDIOC_STREAMON, is not silent.
+        if (r.error().message != previous)
+            log::get("Camera")->warn("{}: reopening failed: {}; retrying every {} ms", name,
+                                     r.error().message, interval_.count());
         return FrameError{FrameErrorKind::Lost, r.error().message};
+    }
     return std::nullopt;
 }
 

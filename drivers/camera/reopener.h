@@ -26,7 +26,8 @@ public:
     // The start of next(): nullopt when streaming. While lost, waits for the next retry (at
     // most one per interval) and calls `reopen`; when that is not due within the deadline it
     // sleeps the timeout out, so a caller looping on next() does not spin. Otherwise the
-    // error next() returns: Lost (with the last reason) or Failed when closed.
+    // error next() returns: Lost (with the last reason) or Failed when closed. A failed
+    // retry is logged (Camera, warning) when its reason differs from the one before.
     std::optional<FrameError> ready(std::chrono::steady_clock::time_point deadline,
                                     const std::string& name,
                                     const std::function<tl::expected<void, FrameError>()>& reopen);

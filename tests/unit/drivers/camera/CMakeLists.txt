@@ -6,7 +6,7 @@ target_link_libraries(rangefinder_fake_v4l2
     PUBLIC rangefinder_sys GTest::gtest PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 
 rangefinder_add_gtest(v4l2_camera_test SOURCES v4l2_camera_test.cpp
-    LIBS rangefinder_camera rangefinder_fake_v4l2)
+    LIBS rangefinder_camera rangefinder_fake_v4l2 rangefinder_log)
 rangefinder_add_gtest(replay_camera_test SOURCES replay_camera_test.cpp
     LIBS rangefinder_camera rangefinder_fake_v4l2 opencv_imgcodecs)
 rangefinder_add_gtest(frame_pairer_test SOURCES frame_pairer_test.cpp LIBS rangefinder_camera)

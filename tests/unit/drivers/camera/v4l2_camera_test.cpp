@@ -1,11 +1,14 @@
 // V4l2Camera against a scripted V4L2 device: negotiation, streaming, faults and recovery.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ringbuffer_sink.h>
 #include <time.h>
 
+#include "app/log/log.h"
 #include "drivers/camera/v4l2_camera.h"
 #include "fake_v4l2.h"
 
@@ -512,6 +515,49 @@ TEST_F(AnUnpluggedCamera, RecoversWhenTheDeviceComesBack) {
     EXPECT_EQ(camera.stats().frames, 2U);
     EXPECT_EQ(camera.stats().dropped, 0U) << "the sequence restarts with the stream";
     EXPECT_EQ(dev.mappedBuffers(), 4);
+}
+
+// What the Camera category logs while it lives.
+class CameraLog {
+public:
+    CameraLog() { log::get("Camera")->sinks().push_back(sink_); }
+    ~CameraLog() {
+        auto& sinks = log::get("Camera")->sinks();
+        sinks.erase(std::remove(sinks.begin(), sinks.end(), sink_), sinks.end());
+    }
+    std::vector<std::string> containing(const std::string& text) const {
+        std::vector<std::string> found;
+        for (const auto& m : sink_->last_raw())
+            if (std::string line(m.payload.data(), m.payload.size());
+                line.find(text) != std::string::npos)
+                found.push_back(line);
+        return found;
+    }
+
+private:
+    std::shared_ptr<spdlog::sinks::ringbuffer_sink_mt> sink_ =
+        std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(64);
+};
+
+TEST_F(AnUnpluggedCamera, LogsEachNewReasonItsReopenFailsForOnce) {
+    CameraLog log;
+    V4l2Camera camera(settings(), sys);
+    ASSERT_TRUE(camera.open());
+    dev.unplug();
+    ASSERT_FALSE(camera.next(10ms)); // the loss
+    for (int i = 0; i < 3; ++i)      // gone: open() fails the same way each time
+        ASSERT_FALSE(camera.next(10ms));
+    dev.replug();
+    int streamons = 0; // vivid's inject_vidioc_streamon_error: the next STREAMON fails once
+    dev.streamonError = [&](std::uint32_t, double) { return streamons++ == 0 ? EINVAL : 0; };
+    ASSERT_FALSE(camera.next(10ms));
+    dev.pushYuyv(0, 9'000'000);
+    ASSERT_TRUE(camera.next(100ms));
+
+    const auto failed = log.containing("reopening failed");
+    ASSERT_EQ(failed.size(), 2U);
+    EXPECT_THAT(failed[0], HasSubstr("/dev/video0: open: No such file or directory"));
+    EXPECT_THAT(failed[1], HasSubstr("/dev/video0: VIDIOC_STREAMON: Invalid argument"));
 }
 
 TEST_F(AnUnpluggedCamera, RetriesAtMostOncePerRetryInterval) {
