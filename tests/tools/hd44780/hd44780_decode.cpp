@@ -1,6 +1,7 @@
 // hd44780_decode: reads the kernel's smbus_write trace lines on stdin and prints the LCD's screen.
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -8,6 +9,7 @@
 #include "drivers/lcd/glyphs.h"
 #include "tests/tools/hd44780/hd44780_emulator.h"
 #include "tests/tools/hd44780/smbus_trace.h"
+#include "ui/glyphs.h"
 
 namespace {
 
@@ -52,6 +54,13 @@ int main(int argc, char** argv) {
     app.add_option("--quiet-ms", quietMs, "Bus silence that ends a timeline frame")
         ->capture_default_str();
     app.add_flag("--strict", strict, "Exit 1 if the byte stream breaks the HD44780 protocol");
+    double busKhz = 0;
+    app.add_option("--bus-khz", busKhz,
+                   "Check the timing as on an I2C bus of this clock, where each byte takes 20 bit "
+                   "times and delays what follows (i2c-stub takes no time at all; a PCF8574 "
+                   "runs at up to 100 kHz). 0: the trace times as they are")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     app.footer("Exit codes: 0 decoded, 1 protocol violations with --strict, 2 no bytes for the "
                "address or bad usage. Violations and a summary go to stderr.");
     CLI11_PARSE(app, argc, argv);
@@ -59,6 +68,10 @@ int main(int argc, char** argv) {
     const int wanted = static_cast<int>(std::stoul(address, nullptr, 16));
     tools::Hd44780Emulator lcd(config);
     for (const auto& glyph : drivers::kStandardGlyphs)
+        lcd.knowGlyph(glyph.rows, glyph.fallback);
+    // The appliance's own set (saved tick, continuous mode), so the daemon's screens read
+    // as a person sees them rather than as unknown-glyph blocks.
+    for (const auto& glyph : ui::glyphs())
         lcd.knowGlyph(glyph.rows, glyph.fallback);
 
     std::vector<std::string> shown = lcd.screen();
@@ -75,6 +88,13 @@ int main(int argc, char** argv) {
         pending = false;
     };
 
+    // Start, address, ACK, data, ACK and stop: about 20 clock periods a send-byte. On the
+    // real bus each transfer holds the driver that long, so everything after it, the
+    // driver's own waits included, happens that much later than on an instant bus.
+    const std::chrono::nanoseconds byteTime(
+        static_cast<std::int64_t>(busKhz > 0 ? 2e7 / busKhz : 0));
+    std::chrono::nanoseconds onWire{0}; // the bus time of the bytes so far
+
     std::string text;
     while (std::getline(std::cin, text)) {
         const auto write = tools::parseSmbusWrite(text);
@@ -83,8 +103,13 @@ int main(int argc, char** argv) {
         if (timeline && pending && write->time && lastByte &&
             *write->time - *lastByte >= std::chrono::duration<double, std::milli>(quietMs))
             printFrame();
-        for (std::uint8_t byte : write->bytes)
-            lcd.write(byte, write->time);
+        for (std::uint8_t byte : write->bytes) {
+            std::optional<std::chrono::nanoseconds> at = write->time;
+            if (at)
+                *at += onWire; // every byte before it took its bus time
+            onWire += byteTime;
+            lcd.write(byte, at);
+        }
         lastByte = write->time;
         if (auto now = lcd.screen(); now != shown) {
             shown = std::move(now);

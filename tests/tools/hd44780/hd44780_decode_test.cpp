@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -13,6 +14,7 @@
 #include "drivers/lcd/glyphs.h"
 #include "drivers/lcd/hd44780_lcd.h"
 #include "tests/tools/hd44780/emulated_bus.h"
+#include "ui/glyphs.h"
 
 namespace rangefinder::tools {
 namespace {
@@ -48,14 +50,23 @@ Decoded decode(const std::vector<std::string>& lines, const std::string& options
 }
 
 // What the real driver writes for a few updates, as smbus_write trace lines.
-std::vector<std::string> driverTrace(const std::vector<std::vector<std::string>>& screens) {
+// By default the driver knows the +- glyph only; `appliance` loads the daemon's set instead.
+// busHz 0 makes every transfer instantaneous, as on i2c-stub.
+std::vector<std::string> driverTrace(const std::vector<std::vector<std::string>>& screens,
+                                     bool appliance = false, std::optional<int> busHz = {}) {
     FakeClock clock;
     EmulatorConfig config;
     Hd44780Emulator lcd(config);
     EmulatedBus bus(lcd, clock);
+    if (busHz)
+        bus.setBusHz(*busHz);
     bus.recordTrace(true);
     drivers::Hd44780Lcd display({}, bus, clock);
-    display.defineGlyph(0, drivers::kPlusMinus.rows, drivers::kPlusMinus.fallback);
+    if (appliance)
+        for (const ui::Glyph& g : ui::glyphs())
+            display.defineGlyph(g.code, g.rows, g.fallback);
+    else
+        display.defineGlyph(0, drivers::kPlusMinus.rows, drivers::kPlusMinus.fallback);
     for (const auto& screen : screens) {
         display.show(screen);
         clock.advance(std::chrono::milliseconds(500));
@@ -68,6 +79,21 @@ TEST(TheHd44780Decoder, PrintsTheFinalScreenOfTheDriversTrace) {
     const Decoded run = decode(trace, "--strict");
     EXPECT_EQ(run.exitCode, 0);
     EXPECT_EQ(run.out, "37.4 cm ±0.2\nok\n");
+}
+
+TEST(TheHd44780Decoder, ReadsTheAppliancesGlyphsAsTheirCharacters) {
+    const Decoded run = decode(driverTrace({{"35.0 cm       ▶✓", "±0.20       n=10"}}, true));
+    EXPECT_EQ(run.out, "35.0 cm       ▶✓\n±0.20       n=10\n");
+}
+
+TEST(TheHd44780Decoder, ChecksAnInstantBusTraceWithTheBusTimeOfTheRealOne) {
+    // The driver leaves the 37 us an instruction takes to the bus time of the bytes after it,
+    // which i2c-stub does not have: its trace is only fair to judge with that time put back.
+    const auto instant = driverTrace({{"37.4 cm", "ok"}}, false, 0);
+    EXPECT_EQ(decode(instant, "--strict").exitCode, 1);
+    const Decoded run = decode(instant, "--strict --bus-khz 100");
+    EXPECT_EQ(run.exitCode, 0);
+    EXPECT_EQ(run.out, "37.4 cm\nok\n");
 }
 
 TEST(TheHd44780Decoder, FramesTheScreenInABox) {
