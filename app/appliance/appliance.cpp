@@ -82,7 +82,10 @@ void Appliance::showLost() {
                           : lost_[0]           ? ui::Message::LeftCameraLost
                                                : ui::Message::RightCameraLost;
     show(ui::message(settings_.layout, m));
-    setState(State::Lost, ui::message(ui::Layout{40, 1}, m)[0]);
+    // The message's first row, unabbreviated; ui::message pads it to the width.
+    std::string status = ui::message(ui::Layout{40, 1}, m)[0];
+    status.erase(status.find_last_not_of(' ') + 1);
+    setState(State::Lost, status);
 }
 
 void Appliance::onEdge(const drivers::ButtonEvent& event) {

@@ -342,6 +342,14 @@ TEST_F(AnAppliance, TellsTheServiceManagerWhatItIsDoing) {
     EXPECT_THAT(observer.statuses.back(), StartsWith("Showing ok"));
 }
 
+TEST_F(AnAppliance, TellsTheServiceManagerWhichCameraIsLostWithoutThePadding) {
+    stream(30);
+    app->onCameraLost(Side::Left, "/dev/video0: No such device");
+    EXPECT_EQ(observer.statuses.back(), "Left camera lost");
+    app->onCameraLost(Side::Right, "/dev/video2: No such device");
+    EXPECT_EQ(observer.statuses.back(), "Cameras lost");
+}
+
 TEST_F(AnAppliance, ArmsItsTimerForTheNextDeadline) {
     ASSERT_TRUE(app->nextDeadline());
     EXPECT_EQ(*app->nextDeadline(), clock + settings.splashTime);
