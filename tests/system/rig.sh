@@ -136,9 +136,12 @@ echo "rig: booting (timeout ${timeout_s} s, console in $console)"
 t=$(now)
 : >"$console"
 set +e
+# clocksource=hpet: under TCG the guest's TSC is the host's raw TSC, which on a virtual host
+# (kvm-clock, tsc=unstable) can leap: one run saw CLOCK_MONOTONIC jump 6400 s in the guest.
+# QEMU's HPET counts its own virtual clock.
 timeout -k 5 "$timeout_s" qemu-system-x86_64 -accel tcg -m 1024 -smp "$smp" -nographic \
     -no-reboot -nic none -kernel "$kernel" -initrd "$initramfs" \
-    -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off" \
+    -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off clocksource=hpet" \
     -virtfs local,path=/,mount_tag=host,security_model=none,readonly=on,multidevs=remap \
     -virtfs local,path="$out",mount_tag=out,security_model=none,multidevs=remap \
     </dev/null 2>&1 | while IFS= read -r line; do
@@ -175,6 +178,6 @@ for f in "${scenarios[@]}"; do
     echo "rig: $line"
 done
 [ $failed -eq 0 ] || status=1
-grep -h '^rig-timing' "$results" 2>/dev/null | sed 's/^/rig: /' || true
+grep -hE '^rig-(timing|latency)' "$results" 2>/dev/null | sed 's/^/rig: /' || true
 echo "rig: $passed passed, $failed failed, $skipped skipped"
 exit $status

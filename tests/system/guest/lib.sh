@@ -16,10 +16,11 @@ RIG_TRACE=/sys/kernel/tracing
 RIG_FRAME_W=640 # DV timings index 0 of vivid: 640x480p59.94
 RIG_FRAME_H=480
 RIG_LCD_ADDR=${RIG_LCD_ADDR:-0x27}
+RIG_LCD_BUS_KHZ=${RIG_LCD_BUS_KHZ:-100} # the PCF8574's bus clock (see rig_lcd_screen)
 RIG_GPIO_NUM_LINES=32
 RIG_GPIO_LINE=17 # BCM GPIO17, the Button's default offset
 RIG_GPIO_LINE_NAME=trigger
-[ -d "$RIG_STATE/pids" ] || mkdir -p "$RIG_STATE/pids" "$RIG_STATE/feeders" "$RIG_STATE/frames"
+[ -d "$RIG_STATE/pids" ] || mkdir -p "$RIG_STATE"/{pids,shared,feeders,frames}
 # shellcheck disable=SC1091 # written by the setup helpers below
 [ -f "$RIG_STATE/devices.env" ] && . "$RIG_STATE/devices.env"
 
@@ -40,14 +41,16 @@ rig_seconds_to_usec() {
 
 # --- checks ------------------------------------------------------------------------------
 # rig_check DESCRIPTION COMMAND...: runs the command; a non-zero status fails the scenario
-# (it goes on, so one run shows every failed check).
+# (it goes on, so one run shows every failed check). Prints the outcome and how long it took.
 rig_check() {
-    local desc=$1
+    local desc=$1 t0=${EPOCHREALTIME/./} took
     shift
     if "$@"; then
-        echo "  ok: $desc"
+        took=$((${EPOCHREALTIME/./} - t0))
+        printf '  ok: %s [%d.%d s]\n' "$desc" $((took / 1000000)) $((took % 1000000 / 100000))
     else
-        echo "  FAILED: $desc"
+        took=$((${EPOCHREALTIME/./} - t0))
+        printf '  FAILED: %s [%d.%d s]\n' "$desc" $((took / 1000000)) $((took % 1000000 / 100000))
         echo "$desc" >>"${RIG_SCENARIO_DIR:-/tmp}/failed-checks"
     fi
 }
@@ -94,8 +97,12 @@ rig_spawn() {
     "$@" >"${RIG_SCENARIO_DIR:-/tmp}/$name.log" 2>&1 &
     echo $! >"$RIG_STATE/pids/$name"
 }
-# rig_pid NAME VAR: the pid of a spawned program; fails when there is none.
-rig_pid() { [ -f "$RIG_STATE/pids/$1" ] && read -r "$2" <"$RIG_STATE/pids/$1"; }
+# rig_pid NAME VAR: the pid of a spawned program (or a shared one); fails when there is none.
+rig_pid() {
+    local f=$RIG_STATE/pids/$1
+    [ -f "$f" ] || f=$RIG_STATE/shared/$1
+    [ -f "$f" ] && read -r "$2" <"$f"
+}
 rig_alive() {
     local pid
     rig_pid "$1" pid && kill -0 "$pid" 2>/dev/null
@@ -107,7 +114,7 @@ rig_ready_or_gone() { [ -e "$2" ] || ! rig_alive "$1"; }
 rig_stop() {
     local pid
     rig_pid "$1" pid || return 0
-    rm -f "$RIG_STATE/pids/$1"
+    rm -f "$RIG_STATE/pids/$1" "$RIG_STATE/shared/$1"
     kill -"${2:-TERM}" "$pid" 2>/dev/null || return 0
     rig_wait_until 3 rig_gone "$pid" || kill -KILL "$pid" 2>/dev/null
     wait "$pid" 2>/dev/null
@@ -244,24 +251,63 @@ rig_frames() {
     printf -v "$3" '%s' "$RIG_STATE/frames/$key/$2"
 }
 
-# rig_feeder_start left|right [--hold N] DATASET: keeps writing the dataset's frames for that
-# side (looping, each shown N output frames) to the camera's vivid output node, and waits
-# until it streams. The images must be 640x480.
+# rig_dataset_rows DATASET COLUMN=VALUE VAR: VAR=the 0-based manifest rows of DATASET (as in
+# rig-dataset lines) whose COLUMN is VALUE ("actual_cm=40.0", "expect=no_target"), an array.
+rig_dataset_rows() {
+    local dir=$1 column=${2%%=*} value=${2#*=} header line i=0 k=-1
+    local -a names fields
+    [[ $dir == /* ]] || dir=$RIG_SOURCE_DIR/$dir
+    local -n _rig_rows=$3 # (a name the caller's array cannot have)
+    _rig_rows=()
+    {
+        IFS= read -r header || return 1
+        IFS=, read -r -a names <<<"${header%$'\r'}"
+        for i in "${!names[@]}"; do [ "${names[$i]}" = "$column" ] && k=$i; done
+        [ $k -ge 0 ] || { echo "rig: $dir/manifest.csv has no column $column" >&2; return 1; }
+        i=0
+        while IFS= read -r line; do
+            IFS=, read -r -a fields <<<"${line%$'\r'}"
+            [ "${fields[$k]:-}" = "$value" ] && _rig_rows+=("$i")
+            i=$((i + 1))
+        done
+    } <"$dir/manifest.csv"
+    [ ${#_rig_rows[@]} -gt 0 ] || { echo "rig: no row of $dir has $column=$value" >&2; return 1; }
+}
+
+# rig_feeder_start left|right [--no-wait] [--hold N] [--rows COLUMN=VALUE] DATASET: keeps
+# writing the dataset's frames for that side (looping, each shown N output frames; only the
+# manifest rows whose COLUMN is VALUE with --rows, e.g. one distance) to the camera's vivid
+# output node, and waits until it streams (--no-wait: rig_feeder_wait does). The images must
+# be 640x480.
 rig_feeder_start() {
-    local side=$1 hold=1 frames out
+    local side=$1 hold=1 select= frames out wait=1
     shift
+    [ "$1" = --no-wait ] && { wait=0; shift; }
     [ "$1" = --hold ] && { hold=$2; shift 2; }
+    [ "$1" = --rows ] && { select=$2; shift 2; }
     rig_frames "$1" "$side" frames || return 1
+    local -a files=("$frames")
+    if [ -n "$select" ]; then
+        local -a rows
+        rig_dataset_rows "$1" "$select" rows || return 1
+        files=()
+        local r
+        for r in "${rows[@]}"; do printf -v r '%s/frame-%04d.yuyv' "$frames" "$r"; files+=("$r"); done
+    fi
     out=$RIG_RIGHT_OUT
     [ "$side" = left ] && out=$RIG_LEFT_OUT
     rm -f "$RIG_STATE/feeder-$side.ready"
-    printf '%s\0' --hold "$hold" "$1" >"$RIG_STATE/feeders/$side"
+    printf '%s\0' --hold "$hold" ${select:+--rows "$select"} "$1" >"$RIG_STATE/feeders/$side"
     rig_spawn "feeder-$side" "$RIG_TOOLS_DIR/rig_frame_feeder" --device "$out" --hold "$hold" \
-        --ready-file "$RIG_STATE/feeder-$side.ready" "$frames"
-    rig_wait_until 10 rig_ready_or_gone "feeder-$side" "$RIG_STATE/feeder-$side.ready"
-    [ -e "$RIG_STATE/feeder-$side.ready" ] || {
-        echo "rig: the $side feeder did not start:" >&2
-        cat "${RIG_SCENARIO_DIR:-/tmp}/feeder-$side.log" >&2
+        --ready-file "$RIG_STATE/feeder-$side.ready" "${files[@]}"
+    [ $wait -eq 0 ] || rig_feeder_wait "$side"
+}
+# rig_feeder_wait left|right: waits for a feeder started with --no-wait to stream.
+rig_feeder_wait() {
+    rig_wait_until 10 rig_ready_or_gone "feeder-$1" "$RIG_STATE/feeder-$1.ready"
+    [ -e "$RIG_STATE/feeder-$1.ready" ] || {
+        echo "rig: the $1 feeder did not start:" >&2
+        cat "${RIG_SCENARIO_DIR:-/tmp}/feeder-$1.log" >&2
         return 1
     }
 }
@@ -438,12 +484,15 @@ rig_lcd_decoder() {
 # rig_lcd_screen [TRACE [DECODER-OPTION...]]: what the LCD shows after the bytes in TRACE
 # (default: the live trace), one row a line, as a person would read it. Options go to the
 # decoder: --timeline prints every screen that stayed with the time of its last byte,
-# --strict fails on an HD44780 protocol violation.
+# --strict fails on an HD44780 protocol violation. i2c-stub transfers take no time, so the
+# decoder puts back the bus time of a real backpack's (RIG_LCD_BUS_KHZ, 100 kHz: 200 us a
+# byte), which the driver counts on for the 37 us an instruction takes.
 rig_lcd_screen() {
     local decoder trace=${1:-$RIG_TRACE/trace}
     shift
     rig_lcd_decoder decoder || { echo "rig: $decoder is not built" >&2; return 2; }
-    "$decoder" --adapter "$RIG_I2C_BUS" --address "$RIG_LCD_ADDR" "$@" <"$trace"
+    "$decoder" --adapter "$RIG_I2C_BUS" --address "$RIG_LCD_ADDR" --bus-khz "$RIG_LCD_BUS_KHZ" \
+        "$@" <"$trace"
 }
 
 # rig_gpio_edges [TRACE]: the trigger line's edges, one "SECONDS LEVEL" a line (LEVEL 0 is
@@ -507,6 +556,320 @@ rig_daemon_start() {
     rig_notify_start || return 1
     rig_spawn daemon "$RIG_DAEMON" "$@"
     [ $wait -eq 0 ] || rig_wait_for_line "$RIG_SCENARIO_DIR/notify.log" ' READY=1' 60
+}
+
+# --- the shared daemon (scenarios 1?_daemon_*) -------------------------------------------
+# rangefinderd takes 2-10 s to start under TCG (OpenCV's shared libraries), so the daemon
+# scenarios share one: the first to call rig_daemon_up starts it with the rig's settings
+# (rig_daemon_config), in a session of its own, and it runs on across scenarios (the runner's
+# rig_stop_all leaves it) until a scenario stops it (rig_daemon_stop) or the runner does after
+# the last one. A scenario that finds it gone fails a check and starts a new one. Its files:
+# $RIG_DAEMON_DIR/daemon.log (each scenario's part is also saved as its shared-daemon.log),
+# notify.log, rangefinder.toml, exit-status; its state (history.db, control.sock) is in
+# $RIG_DAEMON_STATE. While it runs the runner does not clear the trace, so its LCD can always
+# be decoded from the daemon's first byte on.
+RIG_DAEMON_DIR=$RIG_OUT/daemon
+RIG_DAEMON_STATE=$RIG_STATE/daemon
+RIG_DAEMON_LOG=$RIG_DAEMON_DIR/daemon.log
+RIG_DAEMON_NOTIFY=$RIG_DAEMON_DIR/notify.log
+RIG_DAEMON_HISTORY=$RIG_DAEMON_STATE/history.db
+RIG_DAEMON_SOCKET=$RIG_DAEMON_STATE/control.sock
+# Under TCG the daemon measures a few pairs a second, so a reading takes fewer pairs and vivid
+# drops most of its 59.94 Hz frames (the capture path would otherwise eat the CPU copying
+# frames nobody measures): each camera delivers about RIG_CAMERA_FPS, the ring then holds a
+# reading's pairs and a press is answered from it, as on the device.
+RIG_PAIRS_PER_READING=${RIG_PAIRS_PER_READING:-5}  # [measure] pairs_per_reading (default 10)
+RIG_RING_MAX_AGE_MS=${RIG_RING_MAX_AGE_MS:-1500}   # [measure] ring_max_age_ms (default 1000)
+RIG_VIVID_DROPPED_PCT=${RIG_VIVID_DROPPED_PCT:-90} # vivid's percentage_of_dropped_buffers
+RIG_WATCHDOG_USEC=4000000 # as systemd's WatchdogSec=4: a keep-alive every 2 s
+RIG_CLI=${RIG_CLI:-$RIG_BUILD_DIR/app/cli/rangefinder}
+
+# The settings the rig runs the daemon with: the rig's devices, everything else the defaults
+# but for the idle sleep (off), the reopen interval of a lost camera (500 ms) and the frame
+# rate (vivid's HDMI input runs at its DV timings' 59.94 Hz and has no rate control).
+rig_daemon_config() {
+    cat <<EOF
+# rangefinderd in the kernel rig (tests/system/guest/lib.sh rig_daemon_config)
+[cameras]
+source = "v4l2"
+left = "/dev/rangefinder/left"
+right = "/dev/rangefinder/right"
+input = 3
+width = $RIG_FRAME_W
+height = $RIG_FRAME_H
+format = "yuyv"
+fps = 0.0
+retry_ms = 500
+
+[button]
+gpio = true
+chip = "$RIG_GPIO_CHIP"
+line = "$RIG_GPIO_LINE"
+socket = true
+socket_path = "$RIG_DAEMON_SOCKET"
+
+[lcd]
+driver = "hd44780"
+device = "$RIG_I2C_DEV"
+address = $RIG_LCD_ADDR
+
+[measure]
+pairs_per_reading = $RIG_PAIRS_PER_READING
+continuous_window = $RIG_PAIRS_PER_READING
+ring_max_age_ms = $RIG_RING_MAX_AGE_MS
+
+[power]
+idle_timeout_s = 0
+
+[history]
+path = "$RIG_DAEMON_HISTORY"
+
+[log]
+levels = "info"
+EOF
+}
+
+# rig_lines FILE VAR: VAR=how many lines FILE has (0 when there is no FILE).
+rig_lines() {
+    local -a _rig_l=()
+    [ -f "$1" ] && mapfile -t _rig_l <"$1"
+    printf -v "$2" '%d' ${#_rig_l[@]}
+}
+# rig_line_after FILE N REGEX [VAR]: a line after the first N of FILE matches the bash REGEX
+# (VAR=the first that does).
+rig_line_after() {
+    local line i=0
+    while IFS= read -r line; do
+        i=$((i + 1))
+        if [ $i -gt "$2" ] && [[ $line =~ $3 ]]; then
+            [ -z "${4:-}" ] || printf -v "$4" '%s' "$line"
+            return 0
+        fi
+    done <"$1" 2>/dev/null
+    return 1
+}
+
+# rig_daemon_up: makes sure the shared daemon runs (starting it and waiting up to 60 s for its
+# READY=1 when it does not) and marks where this scenario's part of its log and of its
+# sd_notify messages begins (rig_daemon_logged, rig_daemon_notified).
+rig_daemon_up() {
+    rig_lines "$RIG_DAEMON_LOG" RIG_DAEMON_FROM
+    rig_lines "$RIG_DAEMON_NOTIFY" RIG_NOTIFY_FROM
+    rig_alive shared-daemon && return 0
+    [ -x "$RIG_DAEMON" ] || rig_skip "$RIG_DAEMON is not built yet"
+    if [ -e "$RIG_STATE/shared-daemon.started" ]; then
+        local status=unknown
+        read -r status <"$RIG_DAEMON_DIR/exit-status" 2>/dev/null
+        rig_fail "the shared daemon still runs (it ended after an earlier scenario, exit status $status)"
+    fi
+    mkdir -p "$RIG_DAEMON_DIR" "$RIG_DAEMON_STATE"
+    rig_daemon_config >"$RIG_DAEMON_DIR/rangefinder.toml"
+    local socket=$RIG_DAEMON_STATE/notify.sock
+    if ! rig_alive shared-notify; then
+        rm -f "$socket"
+        setsid "$RIG_TOOLS_DIR/rig_notify_sink" "$socket" >>"$RIG_DAEMON_NOTIFY" 2>&1 </dev/null &
+        echo $! >"$RIG_STATE/shared/shared-notify"
+        rig_wait_until 10 test -S "$socket" || return 1
+    fi
+    local side
+    for side in left right; do
+        rig_vivid_control "$side" percentage_of_dropped_buffers=$RIG_VIVID_DROPPED_PCT || return 1
+    done
+    rm -f "$RIG_DAEMON_DIR/exit-status" "$RIG_STATE/shared/shared-daemon"
+    : >"$RIG_STATE/shared-daemon.started"
+    rig_trace_mark "daemon start"
+    rig_usec RIG_DAEMON_STARTED_US
+    # A wrapper in its own session keeps the exit status; a scenario's timeout cannot end it.
+    NOTIFY_SOCKET=$socket WATCHDOG_USEC=$RIG_WATCHDOG_USEC setsid bash -c \
+        '"${@:4}" >>"$1" 2>&1 </dev/null & echo $! >"$2"; wait $!; echo $? >"$3"' _ \
+        "$RIG_DAEMON_LOG" "$RIG_STATE/shared/shared-daemon" "$RIG_DAEMON_DIR/exit-status" \
+        "$RIG_DAEMON" --config "$RIG_DAEMON_DIR/rangefinder.toml" --state-dir "$RIG_DAEMON_STATE" \
+        >/dev/null 2>&1 </dev/null &
+    rig_wait_until 10 test -s "$RIG_STATE/shared/shared-daemon" &&
+        rig_wait_until 60 rig_daemon_notified ' READY=1'
+}
+
+# rig_daemon_stop [SECONDS]: SIGTERM to the shared daemon; waits up to SECONDS (10) for it to
+# end and returns its exit status (124: still running, then it is killed).
+rig_daemon_stop() {
+    local pid status
+    rig_pid shared-daemon pid || return 127
+    kill -TERM "$pid" 2>/dev/null
+    if ! rig_wait_until "${1:-10}" test -s "$RIG_DAEMON_DIR/exit-status"; then
+        kill -KILL "$pid" 2>/dev/null
+        rm -f "$RIG_STATE/shared/shared-daemon" "$RIG_STATE/shared-daemon.started"
+        return 124
+    fi
+    rm -f "$RIG_STATE/shared/shared-daemon" "$RIG_STATE/shared-daemon.started"
+    read -r status <"$RIG_DAEMON_DIR/exit-status"
+    return "$status"
+}
+
+# rig_daemon_logged REGEX [VAR]: the daemon logged a matching line in this scenario.
+rig_daemon_logged() { rig_line_after "$RIG_DAEMON_LOG" "${RIG_DAEMON_FROM:-0}" "$1" "${2:-}"; }
+# rig_daemon_wait_for REGEX [SECONDS [VAR]]: waits (10 s) for such a line.
+rig_daemon_wait_for() { rig_wait_until "${2:-10}" rig_daemon_logged "$1" "${3:-}"; }
+# rig_daemon_notified REGEX: the daemon sent a matching sd_notify message in this scenario.
+rig_daemon_notified() { rig_line_after "$RIG_DAEMON_NOTIFY" "${RIG_NOTIFY_FROM:-0}" "$1"; }
+# rig_daemon_mark: later rig_daemon_logged/notified calls look only at what comes after now.
+rig_daemon_mark() {
+    rig_lines "$RIG_DAEMON_LOG" RIG_DAEMON_FROM
+    rig_lines "$RIG_DAEMON_NOTIFY" RIG_NOTIFY_FROM
+}
+
+# rig_trace_since MARK FILE: the trace from the last "rig: MARK" marker (rig_trace_mark) on;
+# fails when there is no such marker. One pass over the live trace: under TCG every program
+# started costs, so the helpers below read the trace once each.
+rig_trace_since() {
+    awk -v m="rig: $1" '
+        substr($0, length($0) - length(m) + 1) == m && index($0, "tracing_mark_write: " m) { found = 1; n = 0 }
+        found { line[++n] = $0 }
+        END { for (i = 1; i <= n; i++) print line[i]; exit !found }' "$RIG_TRACE/trace" >"$2"
+}
+# rig_trace_time MARK FILE VAR: VAR=the trace time (seconds) of the last "rig: MARK" in FILE.
+rig_trace_time() {
+    local line _rig_t=
+    while IFS= read -r line; do
+        [[ $line == *"tracing_mark_write: rig: $1" ]] || continue
+        [[ $line =~ \ ([0-9]+\.[0-9]+):\ tracing_mark_write ]] && _rig_t=${BASH_REMATCH[1]}
+    done <"$2"
+    printf -v "$3" '%s' "$_rig_t"
+    [ -n "$_rig_t" ]
+}
+
+# rig_daemon_screen [FILE]: the daemon's LCD now, framed (--box: "|" + 16 cells + "|" a
+# row), decoded strictly from its trace since it started; also saved to FILE. Fails on an
+# HD44780 protocol violation.
+rig_daemon_screen() {
+    local trace=$RIG_STATE/daemon-lcd.trace out=${1:-$RIG_STATE/screen.txt} rc
+    rig_trace_since "daemon start" "$trace" || return 2
+    rig_lcd_screen "$trace" --box --strict >"$out" 2>"$out.err"
+    rc=$?
+    cat "$out"
+    [ $rc -eq 0 ] || cat "$out.err"
+    return $rc
+}
+# rig_daemon_timeline MARK FILE: every screen the daemon's LCD showed since "rig: MARK", one
+# a line: "TIME|row 0|row 1|" (TIME: the trace time of its last byte).
+rig_daemon_timeline() {
+    local trace=$RIG_STATE/daemon-lcd.trace t
+    rig_trace_since "daemon start" "$trace" && rig_trace_time "$1" "$trace" t || return 2
+    rig_lcd_screen "$trace" --timeline 2>/dev/null | awk -F'|' -v t="$t" '$1 >= t' >"$2"
+    [ -s "$2" ]
+}
+# rig_daemon_showed MARK ROW0-REGEX [ROW1-REGEX]: since "rig: MARK" the LCD showed (if only
+# for a moment) a screen whose rows match the bash regexes; rig_daemon_shows is for now.
+rig_daemon_showed() {
+    local line
+    local -a f
+    rig_daemon_timeline "$1" "$RIG_STATE/timeline.txt" || return 1
+    while IFS='|' read -r -a f; do
+        [[ ${f[1]:-} =~ $2 ]] && [[ ${f[2]:-} =~ ${3:-} ]] && return 0
+    done <"$RIG_STATE/timeline.txt"
+    return 1
+}
+# rig_screen_row FILE N: row N (0, 1) of a framed screen, without the frame.
+rig_screen_row() {
+    local -a rows
+    mapfile -t rows <"$1"
+    local row=${rows[$(($2 + 1))]:-}
+    row=${row#|}
+    printf '%s\n' "${row%|}"
+}
+
+# rig_daemon_shows ROW0-REGEX [ROW1-REGEX]: the daemon's LCD shows rows matching the bash
+# regexes now (16 cells each, trailing blanks kept); the screen goes to $RIG_STATE/screen.txt.
+rig_daemon_shows() {
+    rig_daemon_screen "$RIG_STATE/screen.txt" >/dev/null || return 1
+    [[ $(rig_screen_row "$RIG_STATE/screen.txt" 0) =~ $1 ]] &&
+        [[ $(rig_screen_row "$RIG_STATE/screen.txt" 1) =~ ${2:-} ]]
+}
+
+# rig_daemon_settle: waits until the daemon's ring holds only pairs of the frames fed now
+# (ring_max_age_ms plus a margin for vivid's and the capture thread's buffers).
+rig_daemon_settle() { rig_sleep "$(((RIG_RING_MAX_AGE_MS + 600) / 1000)).$((((RIG_RING_MAX_AGE_MS + 600) % 1000) / 100))"; }
+
+# rig_feed_both [--rows COLUMN=VALUE] DATASET: both cameras' feeders on the dataset's frames
+# (restarting running ones), then rig_daemon_settle if the daemon runs.
+rig_feed_both() {
+    rig_feeder_stop left
+    rig_feeder_stop right
+    rig_feeder_start left --no-wait "$@" && rig_feeder_start right "$@" &&
+        rig_feeder_wait left || return 1
+    if rig_alive shared-daemon; then rig_daemon_settle; fi
+}
+
+# rig_daemon_press [HOLD-SECONDS]: presses the trigger (gpio-sim) for HOLD s (0.1) and waits up
+# to 20 s for the daemon's reading line. Then RIG_READING is that line, RIG_DISTANCE its
+# distance (empty without one), RIG_PRESS_TRACE the trace from just before the press, and the
+# press's two latency figures are printed and kept in $RIG_OUT/latency.txt: the kernel's, from
+# the trigger's edge interrupt to the last LCD byte (trace timestamps), and the daemon's own
+# ("latency X ms" in its line: the edge event's timestamp to the end of its LCD update).
+rig_daemon_press() {
+    local hold=${1:-0.1} from n mark
+    RIG_PRESSES=$((${RIG_PRESSES:-0} + 1))
+    n=$RIG_PRESSES
+    mark="${RIG_SCENARIO_DIR##*/} press $n"
+    rig_lines "$RIG_DAEMON_LOG" from
+    rig_trace_mark "$mark"
+    rig_press_for "$hold"
+    RIG_READING=
+    RIG_DISTANCE=
+    if ! rig_wait_until 20 rig_line_after "$RIG_DAEMON_LOG" "$from" 'Appliance: reading ' RIG_READING; then
+        echo "  press $n: no reading logged within 20 s"
+        return 1
+    fi
+    [[ $RIG_READING =~ reading\ [a-z_]+\ ([0-9.]+)\ cm ]] && RIG_DISTANCE=${BASH_REMATCH[1]}
+    RIG_PRESS_TRACE=$RIG_SCENARIO_DIR/press-$n.trace
+    rig_trace_since "$mark" "$RIG_PRESS_TRACE"
+    rig_latency_note "$mark" "$RIG_PRESS_TRACE" "$RIG_READING"
+}
+# rig_press_latency TRACE: "MS BYTES": the time from the first press edge in TRACE (the hard
+# interrupt of the trigger line, whose level the irq thread then read as 0) to the last LCD
+# byte after it, and how many bytes; "none 0" without an edge or a byte. rig_edge_latency
+# does the same for every press, with more programs.
+rig_press_latency() {
+    awk -v irq="$RIG_GPIO_IRQ" -v bus="i2c-$RIG_I2C_BUS" -v addr="$(printf 'a=%03x' "$RIG_LCD_ADDR")" '
+        function ts(   i) { for (i = 1; i <= NF; i++) if ($i ~ /^[0-9]+\.[0-9]+:$/) return substr($i, 1, length($i) - 1) }
+        / irq_handler_entry: irq=/ { if ($0 ~ ("irq=" irq " ")) hard = ts(); next }
+        / gpio_value: / && edge == "" {
+            for (i = 1; i <= NF; i++) if ($i == "gpio_value:") break
+            if ($(i + 2) == "get" && $(i + 3) == 0 && $1 ~ ("^irq/" irq "-")) edge = hard != "" ? hard : ts()
+            next
+        }
+        / smbus_write: / && edge != "" {
+            for (i = 1; i <= NF; i++) if ($i == "smbus_write:") break
+            if ($(i + 1) == bus && $(i + 2) == addr) { last = ts(); n++ }
+        }
+        END { if (n) printf "%.3f %d\n", (last - edge) * 1000, n; else print "none 0" }' "$1"
+}
+# rig_latency_note WHAT TRACE LINE: prints and keeps the latency figures of one press.
+rig_latency_note() {
+    local kernel bytes daemon=none
+    read -r kernel bytes < <(rig_press_latency "$2")
+    [[ $3 =~ latency\ ([0-9.]+)\ ms ]] && daemon=${BASH_REMATCH[1]}
+    RIG_KERNEL_MS=$kernel
+    RIG_DAEMON_MS=$daemon
+    local note="$1: kernel $kernel ms (edge to the last of $bytes LCD bytes), daemon $daemon ms | ${3#*Appliance: }"
+    echo "  $note"
+    echo "$note" >>"$RIG_OUT/latency.txt"
+}
+
+# rig_screen_distance FILE VAR: VAR=the distance the first row of a framed screen shows
+# ("39.9 cm ..." -> 39.9); fails when it shows none.
+rig_screen_distance() {
+    local row
+    row=$(rig_screen_row "$1" 0)
+    [[ $row =~ ^([0-9]+\.[0-9])\ cm ]] || return 1
+    printf -v "$2" '%s' "${BASH_REMATCH[1]}"
+}
+# rig_near VALUE EXPECTED DIFFERENCE: |VALUE - EXPECTED| <= DIFFERENCE.
+rig_near() {
+    awk -v v="$1" -v e="$2" -v d="$3" 'BEGIN { x = v - e; if (x < 0) x = -x; exit !(v != "" && x <= d) }'
+}
+# rig_within VALUE EXPECTED PERCENT: |VALUE - EXPECTED| <= PERCENT % of EXPECTED.
+rig_within() {
+    awk -v v="$1" -v e="$2" -v p="$3" 'BEGIN { d = v - e; if (d < 0) d = -d; exit !(v != "" && d <= e * p / 100) }'
 }
 
 # --- setup of everything -----------------------------------------------------------------

@@ -32,7 +32,7 @@ echo "rig-timing device setup $(since "$t") s" | tee -a "$results"
 
 for s in $RIG_SCENARIOS; do
     name=$(basename "$s" .sh)
-    export RIG_SCENARIO_DIR=$RIG_OUT/$name
+    export RIG_SCENARIO_DIR=$RIG_OUT/$name RIG_SCENARIO_NAME=$name
     mkdir -p "$RIG_SCENARIO_DIR"
     t=$EPOCHREALTIME
     reason=
@@ -41,14 +41,18 @@ for s in $RIG_SCENARIOS; do
     if ! rig_devices_ensure >"$RIG_SCENARIO_DIR/ensure.log" 2>&1; then
         reason="devices could not be restored: $(tail -n1 "$RIG_SCENARIO_DIR/ensure.log")"
     else
-        rig_trace_clear
+        # The shared daemon's LCD is decoded from its first byte: no clearing while it runs.
+        rig_alive shared-daemon || rig_trace_clear
         rig_trace_mark "scenario $name"
+        rig_lines "$RIG_DAEMON_LOG" daemon_from
         echo "--- $name"
         timeout -k 3 "$RIG_SCENARIO_TIMEOUT" bash -c \
             '. "$1"; . "$2"' _ "$guest_dir/lib.sh" "$s" 2>&1 | tee "$RIG_SCENARIO_DIR/output.log"
         rc=${PIPESTATUS[0]}
-        rig_trace_save "$RIG_SCENARIO_DIR/trace.txt"
+        rig_trace_since "scenario $name" "$RIG_SCENARIO_DIR/trace.txt"
         rig_stop_all
+        [ -f "$RIG_DAEMON_LOG" ] &&
+            tail -n +$((daemon_from + 1)) "$RIG_DAEMON_LOG" >"$RIG_SCENARIO_DIR/shared-daemon.log"
         if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then
             reason="timed out after $RIG_SCENARIO_TIMEOUT s"
         elif [ "$rc" -eq 77 ] && [ -s "$RIG_SCENARIO_DIR/skipped" ]; then
@@ -70,6 +74,12 @@ for s in $RIG_SCENARIOS; do
         echo "FAIL $name (${took} s): $reason" | tee -a "$results"
     fi
 done
+if rig_alive shared-daemon; then
+    rig_daemon_stop 10
+    echo "rig: the shared daemon stopped after the last scenario (exit status $?)"
+fi
+for f in "$RIG_STATE"/shared/*; do [ -e "$f" ] && rig_stop "${f##*/}"; done
+[ -f "$RIG_OUT/latency.txt" ] && sed 's/^/rig-latency /' "$RIG_OUT/latency.txt" >>"$results"
 read -r total _ </proc/uptime
 echo "rig-timing guest total $total s" | tee -a "$results"
 sync
