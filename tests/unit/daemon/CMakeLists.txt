@@ -1,0 +1,18 @@
+# Tests of the daemon: its adapters in-process, and the real rangefinderd as a process
+# (settings errors, sd_notify, the control socket, the history, the demo).
+rangefinder_add_gtest(daemon_parts_test SOURCES history_store_test.cpp lcd_screen_test.cpp
+    LIBS rangefinder_daemon rangefinder_test_support)
+rangefinder_add_gtest(daemon_process_test SOURCES daemon_process_test.cpp
+    LIBS rangefinder_gpio rangefinder_history rangefinder_test_support)
+target_compile_definitions(daemon_process_test PRIVATE
+    RANGEFINDERD="$<TARGET_FILE:rangefinderd>")
+add_dependencies(daemon_process_test rangefinderd)
+
+# The kill -9 loop against the daemon itself: a press every 30 ms, killed at random moments.
+add_test(NAME daemon_kill_loop
+         COMMAND kill_loop --fresh --db ${CMAKE_CURRENT_BINARY_DIR}/kill/history.db --kills 30
+                 --min-ms 0 --max-ms 600 --
+                 $<TARGET_FILE:rangefinderd> --demo ${RANGEFINDER_TEST_DATA_DIR}/sample
+                 --state-dir ${CMAKE_CURRENT_BINARY_DIR}/kill --soak-ms 30)
+set_tests_properties(daemon_kill_loop PROPERTIES LABELS "durability"
+    PASS_REGULAR_EXPRESSION "lost=0 " TIMEOUT 300)
