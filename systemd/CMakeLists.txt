@@ -1,14 +1,14 @@
 # The service: unit, sysusers, tmpfiles, udev rules and the polkit rule for power-off,
 # installed with GNUInstallDirs, and checked by systemd's own tools (ctest label `unit`).
-set(RANGEFINDER_UNITDIR ${CMAKE_INSTALL_PREFIX}/lib/systemd/system CACHE PATH "systemd units")
-set(RANGEFINDER_UDEVDIR ${CMAKE_INSTALL_PREFIX}/lib/udev/rules.d CACHE PATH "udev rules")
+# Relative to the prefix: configure the device build with -DCMAKE_INSTALL_PREFIX=/usr so they
+# land in /usr/lib/{systemd/system,sysusers.d,tmpfiles.d,udev/rules.d} and the settings in /etc.
+set(RANGEFINDER_UNITDIR lib/systemd/system CACHE STRING "systemd units, under the prefix")
+set(RANGEFINDER_UDEVDIR lib/udev/rules.d CACHE STRING "udev rules, under the prefix")
 
 configure_file(rangefinderd.service.in ${CMAKE_CURRENT_BINARY_DIR}/rangefinderd.service @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rangefinderd.service DESTINATION ${RANGEFINDER_UNITDIR})
-install(FILES rangefinder.sysusers DESTINATION ${CMAKE_INSTALL_PREFIX}/lib/sysusers.d
-        RENAME rangefinder.conf)
-install(FILES rangefinder.tmpfiles DESTINATION ${CMAKE_INSTALL_PREFIX}/lib/tmpfiles.d
-        RENAME rangefinder.conf)
+install(FILES rangefinder.sysusers DESTINATION lib/sysusers.d RENAME rangefinder.conf)
+install(FILES rangefinder.tmpfiles DESTINATION lib/tmpfiles.d RENAME rangefinder.conf)
 install(FILES 60-rangefinder.rules DESTINATION ${RANGEFINDER_UDEVDIR})
 install(FILES 50-rangefinder-poweroff.rules
         DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/polkit-1/rules.d)
@@ -25,6 +25,12 @@ if(BUILD_TESTING)
              COMMAND systemd-analyze security --offline=yes --threshold=20
                      ${CMAKE_CURRENT_BINARY_DIR}/check/rangefinderd.service)
     set_tests_properties(systemd_unit_exposure_at_most_2 PROPERTIES LABELS unit)
+    # `cmake --install` into a staging folder puts every file where the unit looks for it.
+    add_test(NAME install_layout
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/check_install.sh ${PROJECT_BINARY_DIR}
+                     ${CMAKE_INSTALL_PREFIX} ${CMAKE_INSTALL_FULL_BINDIR}
+                     ${CMAKE_INSTALL_FULL_SYSCONFDIR})
+    set_tests_properties(install_layout PROPERTIES LABELS unit)
     if(TARGET rangefinderd) # app/daemon is added before this folder
         add_test(NAME systemd_unit_verifies COMMAND systemd-analyze verify
                  ${CMAKE_CURRENT_BINARY_DIR}/check/rangefinderd.service)

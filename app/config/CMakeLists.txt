@@ -6,4 +6,4 @@ target_include_directories(rangefinder_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_config
     PUBLIC rangefinder_vision rangefinder_ranging rangefinder_appliance tl::expected
     PRIVATE tomlplusplus::tomlplusplus rangefinder_log)
-install(FILES rangefinder.toml DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/rangefinder)
+install(FILES rangefinder.toml DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/rangefinder)

@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# Installs the Debian packages listed in debian-packages.txt (apt-get; needs root), skipping
-# the network entirely when every one of them is already installed.
+# Installs the Debian packages listed in debian-packages.txt (apt-get; needs root): what the
+# build needs, and with --tests also what the tests need. Skips the network entirely when
+# every one of them is already installed.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-mapfile -t pkgs < <(sed -e 's/#.*//' -e '/^\s*$/d' "$here/debian-packages.txt")
+if [ "${1:-}" = "--tests" ]; then
+    mapfile -t pkgs < <(sed -e 's/#.*//' -e '/^\s*$/d' -e '/^\[tests\]/d' "$here/debian-packages.txt")
+else
+    mapfile -t pkgs < <(sed -e 's/#.*//' -e '/^\[tests\]/,$d' -e '/^\s*$/d' "$here/debian-packages.txt")
+fi
 missing=()
 for p in "${pkgs[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
