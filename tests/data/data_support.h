@@ -13,6 +13,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/measure_dataset.h"
 #include "app/ranging/area_cubic_model.h"
+#include "tests/unit/cli/run_cli.h"
 
 namespace rangefinder::datatest {
 
@@ -20,24 +21,9 @@ inline std::filesystem::path dataDir(const std::string& name = {}) {
     return std::filesystem::path(RANGEFINDER_TEST_DATA_DIR) / name;
 }
 
-struct CliResult {
-    int exitCode = -1;
-    std::string out, err;
-};
-
 // `rangefinder ARGS...` run in this process, exactly as main() would run it.
-inline CliResult runCli(std::initializer_list<std::string> args) {
-    std::vector<std::string> storage{"rangefinder"};
-    storage.insert(storage.end(), args.begin(), args.end());
-    std::vector<const char*> argv;
-    for (const std::string& a : storage)
-        argv.push_back(a.c_str());
-    std::ostringstream out, err;
-    CliResult r;
-    r.exitCode = cli::run(static_cast<int>(argv.size()), argv.data(), out, err);
-    r.out = out.str();
-    r.err = err.str();
-    return r;
+inline cli::Outcome runCli(std::initializer_list<std::string> args) {
+    return cli::rangefinder(std::vector<std::string>(args));
 }
 
 // Every pair of a committed dataset, measured with the thesis' cubic (once per test binary).

@@ -118,9 +118,10 @@ TEST(TheExp5Frames, ReadTooNearByTwelveToSeventeenPercentLikeTheThesis) {
 }
 
 TEST(TheSamplePair, MeasuresItsThirtyFiveCentimetres) {
-    const CliResult r = runCli({"measure", "--left", (dataDir("sample") / "left.png").string(),
-                                "--right", (dataDir("sample") / "right.png").string(), "--json"});
-    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const cli::Outcome r =
+        runCli({"measure", "--left", (dataDir("sample") / "left.png").string(), "--right",
+                (dataDir("sample") / "right.png").string(), "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["status"], "ok");
     EXPECT_NEAR(j["distance_cm"].get<double>(), 35.0, 0.5);

@@ -69,8 +69,8 @@ TEST(TheNegativeFrames, ReportTheRootOutOfRangeForTooNearAndTooFar) {
 }
 
 TEST(TheNegativeFrames, ExitWithOneOnTheCommandLine) {
-    const CliResult r = runCli({"measure", "--dataset", dataDir("negatives").string()});
-    EXPECT_EQ(r.exitCode, 1) << r.err;
+    const cli::Outcome r = runCli({"measure", "--dataset", dataDir("negatives").string()});
+    EXPECT_EQ(r.code, 1) << r.err;
     for (const char* word : {"no_target", "target_cut_off", "not_round", "out_of_range"})
         EXPECT_NE(r.out.find(word), std::string::npos) << word;
 }

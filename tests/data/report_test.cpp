@@ -15,14 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);)
-        out.push_back(line);
-    return out;
-}
-
 std::vector<std::string> fields(const std::string& line) {
     std::vector<std::string> out;
     std::istringstream in(line);
@@ -32,9 +24,9 @@ std::vector<std::string> fields(const std::string& line) {
 }
 
 TEST(TheAccuracyTable, HasTheThesisColumnsAndOneRowPerDistance) {
-    const CliResult r = runCli({"measure", "--dataset", dataDir("exp2").string(), "--table"});
-    ASSERT_NE(r.exitCode, 2) << r.err;
-    const std::vector<std::string> table = lines(r.out);
+    const cli::Outcome r = runCli({"measure", "--dataset", dataDir("exp2").string(), "--table"});
+    ASSERT_NE(r.code, 2) << r.err;
+    const std::vector<std::string> table = cli::splitLines(r.out);
     ASSERT_EQ(table.size(), 1u + 11u + 1u); // header, 25..50 cm, the error line
     for (const char* column : {"Actual(cm)", "Left area", "Right area", "Mean area", "Distance(cm)",
                                "Error(%)", "s/sqrt(n)"})
@@ -50,10 +42,10 @@ TEST(TheAccuracyTable, HasTheThesisColumnsAndOneRowPerDistance) {
 
 TEST(TheAccuracyTable, AveragesTheRepeatsBeforeAskingTheModel) {
     // Table 4.3 -> 4.4: the mean of the repeats' areas, then the distance of that mean.
-    const CliResult json = runCli({"measure", "--dataset", dataDir("exp2").string(), "--json"});
+    const cli::Outcome json = runCli({"measure", "--dataset", dataDir("exp2").string(), "--json"});
     double left = 0, right = 0;
     int n = 0;
-    for (const std::string& line : lines(json.out)) {
+    for (const std::string& line : cli::splitLines(json.out)) {
         const auto j = nlohmann::json::parse(line);
         if (j.contains("actual_cm") && j["actual_cm"] == 35.0) {
             left += j["left"]["area"].get<double>();
@@ -65,8 +57,8 @@ TEST(TheAccuracyTable, AveragesTheRepeatsBeforeAskingTheModel) {
     const ranging::AreaCubicModel model;
     const double meanArea = (left + right) / (2 * n);
     const double distance = *model.distanceForArea(meanArea);
-    const CliResult r = runCli({"measure", "--dataset", dataDir("exp2").string(), "--table"});
-    const std::vector<std::string> f = fields(lines(r.out)[5]); // 25 27.5 30 32.5 [35]
+    const cli::Outcome r = runCli({"measure", "--dataset", dataDir("exp2").string(), "--table"});
+    const std::vector<std::string> f = fields(cli::splitLines(r.out)[5]); // 25 27.5 30 32.5 [35]
     ASSERT_EQ(f[0], "35.0");
     EXPECT_NEAR(std::stod(f[1]), left / n, 0.05);
     EXPECT_NEAR(std::stod(f[2]), right / n, 0.05);
@@ -77,18 +69,19 @@ TEST(TheAccuracyTable, AveragesTheRepeatsBeforeAskingTheModel) {
 
 TEST(TheAccuracyTable, KeepsEachRowWithoutAnActualDistanceApart) {
     // Five negatives have no actual_cm; two unknown distances are not one distance.
-    const CliResult r = runCli({"measure", "--dataset", dataDir("negatives").string(), "--table"});
+    const cli::Outcome r =
+        runCli({"measure", "--dataset", dataDir("negatives").string(), "--table"});
     int unknown = 0;
-    for (const std::string& line : lines(r.out))
+    for (const std::string& line : cli::splitLines(r.out))
         unknown += !line.empty() && fields(line)[0] == "-";
     EXPECT_EQ(unknown, 5);
 }
 
 TEST(TheAccuracyTable, WritesADistanceWithTheDecimalsItNeeds) {
-    const CliResult r = runCli({"measure", "--dataset", dataDir("calib").string(), "--table"});
-    EXPECT_EQ(fields(lines(r.out)[1])[0], "26.25");
-    const CliResult t = runCli({"measure", "--dataset", dataDir("exp4").string(), "--table"});
-    EXPECT_EQ(fields(lines(t.out)[1])[0], "26.8");
+    const cli::Outcome r = runCli({"measure", "--dataset", dataDir("calib").string(), "--table"});
+    EXPECT_EQ(fields(cli::splitLines(r.out)[1])[0], "26.25");
+    const cli::Outcome t = runCli({"measure", "--dataset", dataDir("exp4").string(), "--table"});
+    EXPECT_EQ(fields(cli::splitLines(t.out)[1])[0], "26.8");
 }
 
 class TheAccuracyReport : public ::testing::Test {
@@ -106,9 +99,9 @@ int pixelsNear(const cv::Mat& bgr, cv::Vec3b rgb) {
 
 TEST_F(TheAccuracyReport, DrawsBothPanelsToAPng) {
     const fs::path plot = dir_.path() / "exp2.png";
-    const CliResult r =
+    const cli::Outcome r =
         runCli({"report", "--dataset", dataDir("exp2").string(), "--plot", plot.string()});
-    ASSERT_EQ(r.exitCode, 0) << r.err;
+    ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("66 pairs at 11 distances"), std::string::npos) << r.out;
     const cv::Mat image = cv::imread(plot.string(), cv::IMREAD_COLOR);
     ASSERT_FALSE(image.empty());
@@ -121,9 +114,9 @@ TEST_F(TheAccuracyReport, DrawsBothPanelsToAPng) {
 
 TEST_F(TheAccuracyReport, SaysSoWhenGnuplotIsMissing) {
     const fs::path plot = dir_.path() / "p.png";
-    const CliResult r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
-                                plot.string(), "--gnuplot", "/nonexistent/gnuplot"});
-    EXPECT_EQ(r.exitCode, 2);
+    const cli::Outcome r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
+                                   plot.string(), "--gnuplot", "/nonexistent/gnuplot"});
+    EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("cannot run /nonexistent/gnuplot"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("gnuplot-nox"), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty());
@@ -131,16 +124,16 @@ TEST_F(TheAccuracyReport, SaysSoWhenGnuplotIsMissing) {
 }
 
 TEST_F(TheAccuracyReport, PassesOnGnuplotsFailure) {
-    const CliResult r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
-                                (dir_.path() / "p.png").string(), "--gnuplot", "false"});
-    EXPECT_EQ(r.exitCode, 2);
+    const cli::Outcome r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
+                                   (dir_.path() / "p.png").string(), "--gnuplot", "false"});
+    EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("false failed (exit 1)"), std::string::npos) << r.err;
 }
 
 TEST_F(TheAccuracyReport, SaysSoWhenItCannotWriteThePlot) {
-    const CliResult r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
-                                (dir_.path() / "no" / "such" / "dir.png").string()});
-    EXPECT_EQ(r.exitCode, 2);
+    const cli::Outcome r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
+                                   (dir_.path() / "no" / "such" / "dir.png").string()});
+    EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("No such file or directory"), std::string::npos) << r.err;
 }
@@ -149,25 +142,25 @@ TEST_F(TheAccuracyReport, RefusesADatasetWithoutActualDistances) {
     fs::copy_file(dataDir("sample") / "left.png", dir_.path() / "l.png");
     fs::copy_file(dataDir("sample") / "right.png", dir_.path() / "r.png");
     std::ofstream(dir_.path() / "manifest.csv") << "left,right,actual_cm\nl.png,r.png,\n";
-    const CliResult r = runCli(
+    const cli::Outcome r = runCli(
         {"report", "--dataset", dir_.path().string(), "--plot", (dir_.path() / "p.png").string()});
-    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("nothing to plot"), std::string::npos) << r.err;
 }
 
 TEST_F(TheAccuracyReport, NamesTheManifestLineOfABadPair) {
     std::ofstream(dir_.path() / "manifest.csv") << "left,right,actual_cm\nmissing.png,r.png,30\n";
-    const CliResult r = runCli(
+    const cli::Outcome r = runCli(
         {"report", "--dataset", dir_.path().string(), "--plot", (dir_.path() / "p.png").string()});
-    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("manifest.csv:2: "), std::string::npos) << r.err;
 }
 
 TEST_F(TheAccuracyReport, RefusesBadSettingsWithTheConfigExitCode) {
     const fs::path config = dir_.write("bad.toml", "vision = [unclosed\n");
-    const CliResult r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
-                                (dir_.path() / "p.png").string(), "--config", config.string()});
-    EXPECT_EQ(r.exitCode, 78);
+    const cli::Outcome r = runCli({"report", "--dataset", dataDir("sample").string(), "--plot",
+                                   (dir_.path() / "p.png").string(), "--config", config.string()});
+    EXPECT_EQ(r.code, 78);
     EXPECT_NE(r.err.find("bad.toml"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir_.path() / "p.png"));
 }

@@ -24,14 +24,6 @@ history::HistoryRecord reading(std::int64_t unixMs, double distance) {
     return history::test::sampleRecord(unixMs, distance);
 }
 
-std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);)
-        out.push_back(line);
-    return out;
-}
-
 class HistoryCommand : public ::testing::Test {
 protected:
     // Stores readings `minutesAgo` minutes before now, in that order.
@@ -57,7 +49,7 @@ TEST_F(HistoryCommand, PrintsATableNewestFirst) {
     const Outcome r = history({});
     EXPECT_EQ(r.code, kMeasured);
     EXPECT_EQ(r.err, "");
-    const auto rows = lines(r.out);
+    const auto rows = splitLines(r.out);
     ASSERT_EQ(rows.size(), 4u);
     EXPECT_THAT(rows[0], HasSubstr("distance"));
     EXPECT_THAT(rows[1], StartsWith("     3  "));
@@ -107,7 +99,7 @@ TEST_F(HistoryCommand, WritesNullsAsJsonNullAndEmptyCsvFields) {
     const auto j = jsonLines(history({"--json"}).out).at(0);
     EXPECT_TRUE(j["distance_cm"].is_null());
     EXPECT_TRUE(j["left"]["area"].is_null());
-    const auto csv = lines(history({"--csv"}).out);
+    const auto csv = splitLines(history({"--csv"}).out);
     ASSERT_EQ(csv.size(), 2u);
     EXPECT_THAT(csv[1], HasSubstr(",no_target,,0.4,"));
     EXPECT_THAT(csv[1], HasSubstr(",10,0,,,,13380.5,"));
@@ -118,7 +110,7 @@ TEST_F(HistoryCommand, WritesCsvWithAHeader) {
     store({2, 1});
     const Outcome r = history({"--csv"});
     EXPECT_EQ(r.code, kMeasured);
-    const auto rows = lines(r.out);
+    const auto rows = splitLines(r.out);
     ASSERT_EQ(rows.size(), 3u);
     EXPECT_EQ(rows[0], "id,time,unix_ms,status,distance_cm,stddev_cm,stderr_cm,pairs,measured,"
                        "left_area,left_cx,left_cy,right_area,right_cx,right_cy,model,latency_ms,"
@@ -145,8 +137,8 @@ TEST_F(HistoryCommand, StopsAtTheLimitAndShowsTwentyInTheTableByDefault) {
     store(std::vector<int>(25, 3));
     EXPECT_EQ(jsonLines(history({"--json", "--limit", "2"}).out).size(), 2u);
     EXPECT_EQ(jsonLines(history({"--json"}).out).size(), 25u);
-    EXPECT_EQ(lines(history({}).out).size(), 21u);
-    EXPECT_EQ(lines(history({"--limit", "25"}).out).size(), 26u);
+    EXPECT_EQ(splitLines(history({}).out).size(), 21u);
+    EXPECT_EQ(splitLines(history({"--limit", "25"}).out).size(), 26u);
 }
 
 TEST_F(HistoryCommand, SaysSoWhenThereAreNoReadings) {
@@ -155,7 +147,7 @@ TEST_F(HistoryCommand, SaysSoWhenThereAreNoReadings) {
     EXPECT_EQ(r.code, kMeasured);
     EXPECT_THAT(r.out, StartsWith("no readings since "));
     EXPECT_EQ(history({"--json"}).out, "");
-    EXPECT_EQ(lines(history({"--csv"}).out).size(), 1u);
+    EXPECT_EQ(splitLines(history({"--csv"}).out).size(), 1u);
 }
 
 TEST_F(HistoryCommand, RefusesABadSinceOrLimitWithExitTwo) {

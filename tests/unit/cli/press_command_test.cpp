@@ -11,26 +11,16 @@
 
 #include "app/cli/cli.h"
 #include "drivers/gpio/socket_button.h"
+#include "tests/unit/cli/run_cli.h"
 
 namespace rangefinder::cli {
 namespace {
 
 using testing::HasSubstr;
 
-struct Result {
-    int code;
-    std::string out;
-    std::string err;
-};
-
-Result press(std::vector<std::string> args) {
-    args.insert(args.begin(), {"rangefinder", "press"});
-    std::vector<const char*> argv;
-    for (const auto& a : args)
-        argv.push_back(a.c_str());
-    std::ostringstream out, err;
-    const int code = run(static_cast<int>(argv.size()), argv.data(), out, err);
-    return {code, out.str(), err.str()};
+Outcome press(std::vector<std::string> args) {
+    args.insert(args.begin(), "press");
+    return rangefinder(std::move(args));
 }
 
 struct Daemon {
@@ -66,10 +56,10 @@ TEST(ThePressCommand, ExitsZeroOnceTheDaemonAcknowledges) {
     const std::string path = tempSocket();
     Daemon daemon(path);
     ASSERT_TRUE(daemon.opened);
-    const Result r = press({"--socket", path});
+    const Outcome r = press({"--socket", path});
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_THAT(r.out, HasSubstr("press acknowledged"));
-    const Result l = press({"--long", "--socket", path});
+    const Outcome l = press({"--long", "--socket", path});
     EXPECT_EQ(l.code, 0) << l.err;
     EXPECT_THAT(l.out, HasSubstr("long press acknowledged"));
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
@@ -79,7 +69,7 @@ TEST(ThePressCommand, ExitsZeroOnceTheDaemonAcknowledges) {
 }
 
 TEST(ThePressCommand, ExitsTwoWithAClearMessageWhenNoDaemonListens) {
-    const Result r = press({"--socket", tempSocket() + ".missing"});
+    const Outcome r = press({"--socket", tempSocket() + ".missing"});
     EXPECT_EQ(r.code, kBadInput);
     EXPECT_THAT(r.err, HasSubstr("no daemon listening"));
     EXPECT_THAT(r.err, HasSubstr(".missing does not exist"));

@@ -26,6 +26,15 @@ inline Outcome rangefinder(std::vector<std::string> args) {
     return {code, out.str(), err.str()};
 }
 
+// The lines of `text`, without their newlines.
+inline std::vector<std::string> splitLines(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        lines.push_back(line);
+    return lines;
+}
+
 // One JSON value per line of `text` (JSON Lines).
 inline std::vector<nlohmann::ordered_json> jsonLines(const std::string& text) {
     std::vector<nlohmann::ordered_json> lines;
