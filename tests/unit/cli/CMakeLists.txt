@@ -14,3 +14,5 @@ set_tests_properties(cli_binary_out_of_range_exits_1 PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION [["distance_cm":21\.91[0-9]*,"status":"out_of_range"]])
 rangefinder_add_gtest(list_cameras_command_test SOURCES list_cameras_command_test.cpp
     LIBS rangefinder_cli nlohmann_json::nlohmann_json)
+rangefinder_add_gtest(record_command_test SOURCES record_command_test.cpp
+    LIBS rangefinder_cli rangefinder_test_support nlohmann_json::nlohmann_json)
