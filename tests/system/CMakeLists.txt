@@ -26,9 +26,16 @@ target_link_libraries(rig_notify_sink PRIVATE CLI11::CLI11)
 add_executable(rig_make_frames tools/make_frames.cpp)
 target_link_libraries(rig_make_frames PRIVATE opencv_core opencv_imgcodecs CLI11::CLI11)
 
-# One QEMU boot runs every scenario. rig.sh keeps within --budget (the first run also builds
-# gpio-sim: 30-80 s here), so a hung guest is ended, and reported, before ctest's timeout.
+# The cached artefacts first (the first run builds gpio-sim: 30-80 s here, unpacking
+# linux-source), so the rig's own 5 minutes are the boot and the scenarios. One QEMU boot runs
+# every scenario; rig.sh keeps within --budget, so a hung guest is ended, and reported,
+# before ctest's timeout.
+add_test(NAME system_rig_artefacts
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rig.sh --build-dir ${PROJECT_BINARY_DIR} --prepare)
+set_tests_properties(system_rig_artefacts PROPERTIES LABELS system TIMEOUT 300 RUN_SERIAL TRUE
+                     FIXTURES_SETUP rig_artefacts)
 add_test(NAME system_rig
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rig.sh --build-dir ${PROJECT_BINARY_DIR}
                  --budget 290)
-set_tests_properties(system_rig PROPERTIES LABELS system TIMEOUT 300 RUN_SERIAL TRUE)
+set_tests_properties(system_rig PROPERTIES LABELS system TIMEOUT 300 RUN_SERIAL TRUE
+                     FIXTURES_REQUIRED rig_artefacts)

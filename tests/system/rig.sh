@@ -3,12 +3,13 @@
 # scenarios in tests/system/scenarios inside it and prints one PASS/FAIL line per scenario.
 #
 #   tests/system/rig.sh [--build-dir DIR] [--timeout S] [--budget S] [--scenario-timeout S]
-#                       [--smp N] [--list] [SCENARIO...]
+#                       [--smp N] [--list] [--prepare] [SCENARIO...]
 #
 # SCENARIO is a file name in scenarios/ without .sh, or a glob of them ("0?_rig_*"); the
 # default is every scenario, in name order. --timeout bounds the guest (default 270 s),
 # --budget the whole run including the builds (the guest gets what is left), --scenario-timeout
-# each scenario (60 s). Exit status 0 only when no scenario failed (SKIP is not a failure).
+# each scenario (60 s). --prepare only builds the cached artefacts (kernel image, gpio-sim,
+# initramfs) and exits. Exit status 0 only when no scenario failed (SKIP is not a failure).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source_dir=$(cd "$here/../.." && pwd)
@@ -18,6 +19,7 @@ budget_s=
 scenario_timeout_s=${RIG_SCENARIO_TIMEOUT:-60}
 smp=${RIG_SMP:-1}
 list=0
+prepare=0
 patterns=()
 while [ $# -gt 0 ]; do
     case $1 in
@@ -27,7 +29,8 @@ while [ $# -gt 0 ]; do
     --scenario-timeout) scenario_timeout_s=$2; shift 2 ;;
     --smp) smp=$2; shift 2 ;;
     --list) list=1; shift ;;
-    -h | --help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --prepare) prepare=1; shift ;;
+    -h | --help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "rig: unknown option $1" >&2; exit 2 ;;
     *) patterns+=("$1"); shift ;;
     esac
@@ -86,6 +89,7 @@ echo "rig: kernel $kver; gpio-sim module $gpio_sim ($(elapsed "$t") s)"
 t=$(now)
 initramfs=$(rig_build_initramfs "$kver" "$cache") || { echo "rig: FAIL building the initramfs" >&2; exit 1; }
 echo "rig: initramfs $initramfs ($(elapsed "$t") s)"
+[ $prepare -eq 0 ] || exit 0
 
 out=$tools_dir/rig-out
 rm -rf "$out"

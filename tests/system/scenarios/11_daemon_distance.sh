@@ -22,8 +22,9 @@ for cm in 30.0 45.0; do
         eval '[[ $row1 =~ ^±[0-9.]+\ +n=$RIG_PAIRS_PER_READING$ ]]'
 done
 
-"$RIG_CLI" history --db "$RIG_DAEMON_HISTORY" --json >"$RIG_SCENARIO_DIR/history.jsonl"
-rig_check "rangefinder history --json lists the readings" test -s "$RIG_SCENARIO_DIR/history.jsonl"
+rig_check "rangefinder history --json lists the readings" \
+    eval '"$RIG_CLI" history --db "$RIG_DAEMON_HISTORY" --json >"$RIG_SCENARIO_DIR/history.jsonl" &&
+          test -s "$RIG_SCENARIO_DIR/history.jsonl"'
 # Newest first: the last two readings are the two presses.
 mapfile -t stored < <(jq -r '"\(.status) \(.distance_cm)"' "$RIG_SCENARIO_DIR/history.jsonl" | head -n2)
 echo "  history: ${stored[1]:-none}; ${stored[0]:-none}"

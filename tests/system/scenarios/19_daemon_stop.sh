@@ -8,8 +8,10 @@ rig_check "its sd_notify WATCHDOG=1 keep-alives came (WATCHDOG_USEC=$RIG_WATCHDO
     rig_daemon_notified '^[0-9.]+ WATCHDOG=1$'
 echo "  $(grep -c 'WATCHDOG=1' "$RIG_DAEMON_NOTIFY") keep-alives in all"
 
-"$RIG_CLI" history --db "$RIG_DAEMON_HISTORY" --json >"$RIG_SCENARIO_DIR/history.jsonl"
-jq -r '"\(.id) \(.status) \(.latency_ms)"' "$RIG_SCENARIO_DIR/history.jsonl" | sort -n \
+# sqlite3 rather than rangefinder history (11_daemon_distance reads it so): the CLI links
+# OpenCV and takes seconds to start under TCG.
+sqlite3 -separator ' ' "file:$RIG_DAEMON_HISTORY?mode=ro" \
+    'SELECT id, status, latency_ms FROM readings ORDER BY id' \
     >"$RIG_SCENARIO_DIR/history.txt"
 grep 'Appliance: reading ' "$RIG_DAEMON_LOG" | grep -v 'NOT SAVED' >"$RIG_SCENARIO_DIR/readings.txt"
 rig_lines "$RIG_SCENARIO_DIR/history.txt" stored
