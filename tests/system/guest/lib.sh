@@ -850,7 +850,9 @@ rig_latency_note() {
     [[ $3 =~ latency\ ([0-9.]+)\ ms ]] && daemon=${BASH_REMATCH[1]}
     RIG_KERNEL_MS=$kernel
     RIG_DAEMON_MS=$daemon
-    local note="$1: kernel $kernel ms (edge to the last of $bytes LCD bytes), daemon $daemon ms | ${3#*Appliance: }"
+    local figure="kernel $kernel ms (edge to the last of $bytes LCD bytes)"
+    [ "$bytes" != 0 ] || figure="kernel none (no LCD byte after the edge)"
+    local note="$1: $figure, daemon $daemon ms | ${3#*Appliance: }"
     echo "  $note"
     echo "$note" >>"$RIG_OUT/latency.txt"
 }

@@ -15,5 +15,7 @@ for i in 1 2 3; do
     # the trace's last byte, never earlier (1 ms for the two clocks' rounding).
     rig_check "press $i: the daemon's figure ($RIG_DAEMON_MS ms) is the kernel's or a little more" \
         awk -v k="$RIG_KERNEL_MS" -v d="$RIG_DAEMON_MS" 'BEGIN { exit !(d >= k - 1 && d <= k + 200) }'
+    rig_check "press $i: the LCD shows 40 cm within 1.5 %, saved" \
+        rig_daemon_shows '^(39\.[4-9]|40\.[0-6]) cm +✓$' '^±'
     rig_sleep 0.3
 done
