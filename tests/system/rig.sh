@@ -3,12 +3,13 @@
 # scenarios in tests/system/scenarios inside it and prints one PASS/FAIL line per scenario.
 #
 #   tests/system/rig.sh [--build-dir DIR] [--timeout S] [--budget S] [--scenario-timeout S]
-#                       [--smp N] [--list] [SCENARIO...]
+#                       [--smp N] [--list] [--prepare] [SCENARIO...]
 #
 # SCENARIO is a file name in scenarios/ without .sh, or a glob of them ("0?_rig_*"); the
 # default is every scenario, in name order. --timeout bounds the guest (default 270 s),
 # --budget the whole run including the builds (the guest gets what is left), --scenario-timeout
-# each scenario (60 s). Exit status 0 only when no scenario failed (SKIP is not a failure).
+# each scenario (60 s). --prepare only builds the cached artefacts (kernel image, gpio-sim,
+# initramfs) and exits. Exit status 0 only when no scenario failed (SKIP is not a failure).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source_dir=$(cd "$here/../.." && pwd)
@@ -18,6 +19,7 @@ budget_s=
 scenario_timeout_s=${RIG_SCENARIO_TIMEOUT:-60}
 smp=${RIG_SMP:-1}
 list=0
+prepare=0
 patterns=()
 while [ $# -gt 0 ]; do
     case $1 in
@@ -27,7 +29,8 @@ while [ $# -gt 0 ]; do
     --scenario-timeout) scenario_timeout_s=$2; shift 2 ;;
     --smp) smp=$2; shift 2 ;;
     --list) list=1; shift ;;
-    -h | --help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --prepare) prepare=1; shift ;;
+    -h | --help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "rig: unknown option $1" >&2; exit 2 ;;
     *) patterns+=("$1"); shift ;;
     esac
@@ -86,6 +89,7 @@ echo "rig: kernel $kver; gpio-sim module $gpio_sim ($(elapsed "$t") s)"
 t=$(now)
 initramfs=$(rig_build_initramfs "$kver" "$cache") || { echo "rig: FAIL building the initramfs" >&2; exit 1; }
 echo "rig: initramfs $initramfs ($(elapsed "$t") s)"
+[ $prepare -eq 0 ] || exit 0
 
 out=$tools_dir/rig-out
 rm -rf "$out"
@@ -136,9 +140,12 @@ echo "rig: booting (timeout ${timeout_s} s, console in $console)"
 t=$(now)
 : >"$console"
 set +e
+# clocksource=hpet: under TCG the guest's TSC is the host's raw TSC, which on a virtual host
+# (kvm-clock, tsc=unstable) can leap: one run saw CLOCK_MONOTONIC jump 6400 s in the guest.
+# QEMU's HPET counts its own virtual clock.
 timeout -k 5 "$timeout_s" qemu-system-x86_64 -accel tcg -m 1024 -smp "$smp" -nographic \
     -no-reboot -nic none -kernel "$kernel" -initrd "$initramfs" \
-    -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off" \
+    -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off clocksource=hpet" \
     -virtfs local,path=/,mount_tag=host,security_model=none,readonly=on,multidevs=remap \
     -virtfs local,path="$out",mount_tag=out,security_model=none,multidevs=remap \
     </dev/null 2>&1 | while IFS= read -r line; do
@@ -175,6 +182,6 @@ for f in "${scenarios[@]}"; do
     echo "rig: $line"
 done
 [ $failed -eq 0 ] || status=1
-grep -h '^rig-timing' "$results" 2>/dev/null | sed 's/^/rig: /' || true
+grep -hE '^rig-(timing|latency)' "$results" 2>/dev/null | sed 's/^/rig: /' || true
 echo "rig: $passed passed, $failed failed, $skipped skipped"
 exit $status
