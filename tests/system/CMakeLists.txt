@@ -39,3 +39,19 @@ add_test(NAME system_rig
                  --budget 290)
 set_tests_properties(system_rig PROPERTIES LABELS system TIMEOUT 300 RUN_SERIAL TRUE
                      FIXTURES_REQUIRED rig_artefacts)
+
+# The power cut (power_cut.sh): rangefinderd soaking on an ext4 image, QEMU killed with SIGKILL
+# at a random moment after 4 boots' first commits, every committed id checked at the next boot
+# (about 110 s). Its negative control runs the daemon under eatmydata (no fsync): one cut must
+# lose committed readings, or the test could not tell.
+add_test(NAME system_power_cut
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/power_cut.sh --build-dir ${PROJECT_BINARY_DIR}
+                 --cycles 4 --budget 240)
+set_tests_properties(system_power_cut PROPERTIES LABELS "system;durability" TIMEOUT 300
+                     RUN_SERIAL TRUE FIXTURES_REQUIRED rig_artefacts)
+add_test(NAME system_power_cut_catches_unsynced_commits
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/power_cut.sh --build-dir ${PROJECT_BINARY_DIR}
+                 --cycles 1 --no-fsync --budget 120)
+set_tests_properties(system_power_cut_catches_unsynced_commits PROPERTIES
+    LABELS "system;durability" TIMEOUT 150 RUN_SERIAL TRUE FIXTURES_REQUIRED rig_artefacts
+    PASS_REGULAR_EXPRESSION "lost=[1-9]")

@@ -96,10 +96,7 @@ rm -rf "$out"
 mkdir -p "$out"
 console=$out.console.log
 {
-    echo "export RIG_SOURCE_DIR='$source_dir'"
-    echo "export RIG_BUILD_DIR='$build_dir'"
-    echo "export RIG_TOOLS_DIR='$tools_dir'"
-    echo "export RIG_OUT='$out'"
+    rig_env_common "$source_dir" "$build_dir" "$out"
     echo "export RIG_GPIO_SIM_KO='$gpio_sim'"
     echo "export RIG_SCENARIO_TIMEOUT='$scenario_timeout_s'"
     echo "export RIG_SCENARIOS='${scenarios[*]}'"
@@ -140,14 +137,9 @@ echo "rig: booting (timeout ${timeout_s} s, console in $console)"
 t=$(now)
 : >"$console"
 set +e
-# clocksource=hpet: under TCG the guest's TSC is the host's raw TSC, which on a virtual host
-# (kvm-clock, tsc=unstable) can leap: one run saw CLOCK_MONOTONIC jump 6400 s in the guest.
-# QEMU's HPET counts its own virtual clock.
-timeout -k 5 "$timeout_s" qemu-system-x86_64 -accel tcg -m 1024 -smp "$smp" -nographic \
-    -no-reboot -nic none -kernel "$kernel" -initrd "$initramfs" \
-    -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off clocksource=hpet" \
-    -virtfs local,path=/,mount_tag=host,security_model=none,readonly=on,multidevs=remap \
-    -virtfs local,path="$out",mount_tag=out,security_model=none,multidevs=remap \
+rig_qemu_args "$kernel" "$initramfs" "$out" "$smp"
+# shellcheck disable=SC2154 # rig_qemu_args sets it
+timeout -k 5 "$timeout_s" "${rig_qemu[@]}" \
     </dev/null 2>&1 | while IFS= read -r line; do
     line=${line%$'\r'}
     printf '%s\n' "$line" >>"$console"

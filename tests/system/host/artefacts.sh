@@ -149,3 +149,27 @@ rig_build_initramfs() {
     mv "$out.tmp" "$out"
     echo "$out"
 }
+
+# rig_qemu_args KERNEL INITRAMFS OUT SMP: sets the array rig_qemu to the QEMU command that
+# boots the rig's guest: TCG, 1 GiB, serial console on stdio, no network, the host's / shared
+# read-only over 9p (mount_tag=host) and OUT writable (mount_tag=out), where /init finds
+# rig.env. rig.sh and power_cut.sh add what they need after it.
+rig_qemu_args() {
+    # clocksource=hpet: under TCG the guest's TSC is the host's raw TSC, which on a virtual
+    # host (kvm-clock, tsc=unstable) can leap: one run saw CLOCK_MONOTONIC jump 6400 s in
+    # the guest. QEMU's HPET counts its own virtual clock.
+    rig_qemu=(qemu-system-x86_64 -accel tcg -m 1024 -smp "$4" -nographic -no-reboot -nic none
+        -kernel "$1" -initrd "$2"
+        -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off clocksource=hpet"
+        -virtfs local,path=/,mount_tag=host,security_model=none,readonly=on,multidevs=remap
+        -virtfs local,path="$3",mount_tag=out,security_model=none,multidevs=remap)
+}
+
+# rig_env_common SOURCE-DIR BUILD-DIR OUT: the first lines of OUT/rig.env, which /init and
+# the guest programs read: where the source, the build, the rig's tools and OUT are.
+rig_env_common() {
+    echo "export RIG_SOURCE_DIR='$1'"
+    echo "export RIG_BUILD_DIR='$2'"
+    echo "export RIG_TOOLS_DIR='$2/tests/system'"
+    echo "export RIG_OUT='$3'"
+}
