@@ -19,6 +19,10 @@ struct RedThreshold {
     int valMax = 235;
 };
 
+// What counts as the target: the thesis' red disc, or any red object (for measuring the
+// size of a board or a box; the area models then do not apply, only stereo does).
+enum class TargetShape { Disc, Any };
+
 struct VisionSettings {
     RedThreshold red;
     int erodeIterations = 3; // the thesis' cv2.erode(..., iterations = 3)
@@ -29,6 +33,9 @@ struct VisionSettings {
     double minRoundness = 0.85;
     // A blob whose bounding box comes within this many pixels of the image edge is cut off.
     int borderMarginPx = 0;
+    TargetShape targetShape = TargetShape::Disc;
+    // Fit the sub-pixel edge of the un-eroded target (Blob::edge), for stereo and object size.
+    bool subpixelEdge = true;
 };
 
 // The first setting that contradicts another (a band whose start is past its end, an even

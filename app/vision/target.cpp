@@ -30,7 +30,15 @@ Detection TargetDetector::detect(const cv::Mat& frame, PixelFormat format) {
     toHsv(frame, format, hsv_, bgr_);
     vision::redMask(hsv_, settings_.red, mask_, scratch_);
     erodeMask(mask_, settings_.erodeIterations, settings_.erodeKernelSize, eroded_);
-    return measure(eroded_);
+    Detection detection = measure(eroded_);
+    if (settings_.subpixelEdge && detection.status == TargetStatus::Ok) {
+        Edge edge = subpixelEdge(
+            format == PixelFormat::Bgr ? frame : bgr_, labels_, targetLabel_, detection.blob->box,
+            settings_.erodeIterations * (settings_.erodeKernelSize / 2), edgeBuffers_);
+        detection.blob->edge = std::move(edge.points);
+        detection.blob->edgeNormals = std::move(edge.normals);
+    }
+    return detection;
 }
 
 Detection findTarget(const cv::Mat& mask, const VisionSettings& settings) {
@@ -86,12 +94,14 @@ Detection TargetDetector::measure(const cv::Mat& mask) {
         return blob;
     };
 
+    targetLabel_ = 0;
     for (const int label : candidates) {
         Blob blob = describe(label);
-        const bool round = blob.roundness >= settings_.minRoundness;
-        if (!blob.touchesBorder && round) {
+        blob.round = blob.roundness >= settings_.minRoundness;
+        if (!blob.touchesBorder && (blob.round || settings_.targetShape == TargetShape::Any)) {
             detection.status = TargetStatus::Ok;
             detection.blob = std::move(blob);
+            targetLabel_ = label;
             return detection;
         }
         if (!detection.blob) { // the largest candidate explains a failure

@@ -8,6 +8,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include "app/vision/edge.h"
 #include "app/vision/red_mask.h"
 #include "app/vision/settings.h"
 
@@ -28,7 +29,12 @@ struct Blob {
     cv::Rect box;
     bool touchesBorder = false;
     double roundness = 0;           // 4*pi*area / (convex hull perimeter)^2, 0..1
+    bool round = false;             // roundness passed the settings' check: a disc
     std::vector<cv::Point> outline; // outer contour of the eroded component
+    // Sub-pixel points on the edge of the component before erosion, in pixels (see edge.h);
+    // empty when the fit is off or failed. Only the target (status ok) gets them.
+    std::vector<cv::Point2f> edge;
+    std::vector<cv::Point2f> edgeNormals; // for each edge point, out of the target
 };
 
 struct Detection {
@@ -63,6 +69,8 @@ private:
     VisionSettings settings_;
     cv::Mat bgr_, hsv_, mask_, scratch_, eroded_;
     cv::Mat labels_, stats_, centroids_, component_;
+    int targetLabel_ = 0; // the label of the measured target in labels_, 0 for none
+    EdgeBuffers edgeBuffers_;
 };
 
 } // namespace rangefinder::vision
