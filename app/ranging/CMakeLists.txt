@@ -1,5 +1,8 @@
-# Ranging: blob measurements -> distance (models behind an interface), reading statistics.
-add_library(rangefinder_ranging status.cpp polynomial.cpp area_cubic_model.cpp statistics.cpp
-            reading.cpp)
+# Ranging: blob measurements -> distance (models behind an interface: the thesis' cubic, fitted
+# area models, stereo triangulation, their fusion), calibration fits, object size, statistics.
+add_library(rangefinder_ranging status.cpp polynomial.cpp model.cpp area_cubic_model.cpp
+            area_pinhole_model.cpp area_fit.cpp stereo_calibration.cpp stereo_model.cpp
+            fused_model.cpp outline.cpp statistics.cpp reading.cpp)
 target_include_directories(rangefinder_ranging PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rangefinder_ranging PUBLIC rangefinder_vision)
+target_link_libraries(rangefinder_ranging PUBLIC rangefinder_vision tl::expected
+    PRIVATE opencv_calib3d)

@@ -1,16 +1,18 @@
-// Distance from the mean blob area through the (thesis or calibrated) cubic.
+// Distance from a blob area through the (thesis or calibrated) cubic.
 #include "app/ranging/area_cubic_model.h"
 
 #include <cmath>
 
 namespace rangefinder::ranging {
 
-AreaCubicModel::AreaCubicModel(Cubic cubic, Span span, std::string_view name)
-    : cubic_(cubic), span_(span), name_(name) {}
+AreaCubicModel::AreaCubicModel(Cubic cubic, Span span, std::string_view name, AreaSource source,
+                               double relativeUncertainty)
+    : cubic_(cubic), span_(span), name_(name), source_(source),
+      relativeUncertainty_(relativeUncertainty) {}
 
-std::optional<double> AreaCubicModel::distanceCm(const vision::Blob& left,
-                                                 const vision::Blob& right) const {
-    return distanceForArea(0.5 * (left.area + right.area));
+Estimate AreaCubicModel::estimate(const vision::Blob& left, const vision::Blob& right) const {
+    return Estimate::single(name_, distanceForArea(areaOf(source_, left, right)),
+                            relativeUncertainty_, span_);
 }
 
 std::optional<double> AreaCubicModel::distanceForArea(double area) const {

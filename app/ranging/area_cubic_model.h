@@ -1,8 +1,10 @@
-// The thesis' model: the virtual centre camera's area, solved on a calibrated cubic.
+// The thesis' model: a blob area (the virtual centre camera's, or one camera's), solved on a
+// calibrated cubic.
 #pragma once
 
 #include <string>
 
+#include "app/ranging/area_source.h"
 #include "app/ranging/model.h"
 #include "app/ranging/polynomial.h"
 
@@ -11,17 +13,23 @@ namespace rangefinder::ranging {
 // Eq. 3.2 of the thesis: area = -0.94447 x^3 + 134.5 x^2 - 6670.88 x + 120700 (x in cm).
 inline constexpr Cubic kThesisCubic{{120700, -6670.88, 134.5, -0.94447}};
 
+// The thesis' own residual: the RMS of its Table 4.10 (Exp. 2 errors with eq. 3.2), 0.41 %.
+inline constexpr double kThesisRelativeUncertainty = 0.0041;
+
 class AreaCubicModel final : public DistanceModel {
 public:
+    // `relativeUncertainty`: one standard deviation of a pair's distance as a fraction of it
+    // (a fit's RMS residual).
     explicit AreaCubicModel(Cubic cubic = kThesisCubic, Span span = {},
-                            std::string_view name = "thesis_cubic");
+                            std::string_view name = "thesis_cubic",
+                            AreaSource source = AreaSource::Centre,
+                            double relativeUncertainty = kThesisRelativeUncertainty);
 
     std::string_view name() const override { return name_; }
     Span span() const override { return span_; }
 
-    // The virtual centre camera: the mean of the two areas, then distanceForArea.
-    std::optional<double> distanceCm(const vision::Blob& left,
-                                     const vision::Blob& right) const override;
+    // The area of `source`, then distanceForArea.
+    Estimate estimate(const vision::Blob& left, const vision::Blob& right) const override;
 
     // The root of cubic(x) == area; when the cubic has several real roots (a fitted one
     // may), the one inside the span, else the one nearest to it. nullopt for an area that
@@ -34,6 +42,8 @@ private:
     Cubic cubic_;
     Span span_;
     std::string name_;
+    AreaSource source_;
+    double relativeUncertainty_;
 };
 
 } // namespace rangefinder::ranging

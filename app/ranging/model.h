@@ -1,8 +1,14 @@
-// The interface every distance model implements: one stereo pair's blobs -> a distance.
+// The interface every distance model implements: one stereo pair's blobs -> a distance, its
+// uncertainty and the methods that made it.
 #pragma once
 
+#include <limits>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
+
+#include <opencv2/core/types.hpp>
 
 #include "app/vision/target.h"
 
@@ -16,18 +22,60 @@ struct Span {
     bool contains(double cm) const { return cm >= minCm && cm <= maxCm; }
 };
 
+// What one method (one camera's area fit, stereo triangulation, ...) says about a pair.
+struct MethodEstimate {
+    std::string method;       // "pinhole_left", "stereo", ...
+    double distanceCm = 0;    // also outside the span: the flag says so
+    double uncertaintyCm = 0; // one standard deviation of this pair's distance
+    bool inSpan = false;      // within the distances the method was calibrated on
+};
+
+// A model's answer for one pair.
+struct Estimate {
+    std::optional<double> distanceCm; // nullopt: no method had an answer (no real root, ...)
+    double uncertaintyCm = std::numeric_limits<double>::quiet_NaN(); // one standard deviation
+    bool inSpan = false;                 // the answer comes from methods inside their spans
+    std::string method;                  // the methods combined, joined by '+'
+    std::vector<MethodEstimate> methods; // every method that answered, used or not
+
+    // The answer of a model of one method: `distanceCm` with `relativeUncertainty` of it.
+    static Estimate single(std::string_view method, std::optional<double> distanceCm,
+                           double relativeUncertainty, const Span& span);
+};
+
+class CameraIntrinsics;
+
+enum class Side { Left, Right };
+
 class DistanceModel {
 public:
     virtual ~DistanceModel() = default;
 
-    // A short name for logs and JSON ("thesis_cubic", ...).
+    // A short name for logs and JSON ("thesis_cubic", "fused", ...).
     virtual std::string_view name() const = 0;
+    // The calibrated distances; for a model of several methods, from the nearest to the
+    // farthest any of them covers.
     virtual Span span() const = 0;
 
-    // The distance, in cm, to a target measured as `left` and `right` in one stereo pair;
-    // nullopt when the model has no answer for these measurements (no real root).
-    virtual std::optional<double> distanceCm(const vision::Blob& left,
-                                             const vision::Blob& right) const = 0;
+    // The distance to a target measured as `left` and `right` in one stereo pair.
+    virtual Estimate estimate(const vision::Blob& left, const vision::Blob& right) const = 0;
+
+    // estimate().distanceCm: nullopt when the model has no answer for these measurements.
+    std::optional<double> distanceCm(const vision::Blob& left, const vision::Blob& right) const {
+        return estimate(left, right).distanceCm;
+    }
+
+    // True when the model's answer depends on the blob areas (and centroids) only, so the
+    // thesis' procedure of asking it about the mean of repeated pairs is meaningful; a model
+    // that needs each pair's outline (stereo) is asked about every pair instead.
+    virtual bool usesAreasOnly() const { return true; }
+
+    // A camera's calibrated intrinsics (for object size), when the model has them.
+    virtual const CameraIntrinsics* intrinsics(Side) const { return nullptr; }
+
+    // Why frames of this size cannot be measured with the model (it was calibrated on
+    // another size), or nullopt.
+    virtual std::optional<std::string> frameSizeError(cv::Size) const { return std::nullopt; }
 };
 
 } // namespace rangefinder::ranging

@@ -2,10 +2,46 @@
 #include "app/ranging/reading.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <vector>
 
+#include "app/ranging/stereo_calibration.h"
+
 namespace rangefinder::ranging {
+namespace {
+
+// The mean of the two cameras' sizes; the left camera's vertices (a polygon's corners do not
+// pair up between views of different resolution).
+std::optional<ObjectSize> pairSize(const vision::Blob& left, const vision::Blob& right,
+                                   const DistanceModel& model, double distanceCm) {
+    std::optional<ObjectSize> sizes[2];
+    const vision::Blob* blobs[2] = {&left, &right};
+    const Side sides[2] = {Side::Left, Side::Right};
+    for (int i = 0; i < 2; ++i)
+        if (const CameraIntrinsics* camera = model.intrinsics(sides[i]))
+            sizes[i] = objectSize(*blobs[i], *camera, distanceCm);
+    if (!sizes[0] || !sizes[1])
+        return sizes[0] ? sizes[0] : sizes[1];
+    ObjectSize s = *sizes[0];
+    s.widthCm = 0.5 * (sizes[0]->widthCm + sizes[1]->widthCm);
+    s.heightCm = 0.5 * (sizes[0]->heightCm + sizes[1]->heightCm);
+    return s;
+}
+
+void addMethods(std::string& joined, const std::string& methods) {
+    std::size_t start = 0;
+    while (start <= methods.size()) {
+        const std::size_t end = std::min(methods.find('+', start), methods.size());
+        const std::string one = methods.substr(start, end - start);
+        std::string bounded = "+" + joined + "+";
+        if (!one.empty() && bounded.find("+" + one + "+") == std::string::npos)
+            joined += (joined.empty() ? "" : "+") + one;
+        start = end + 1;
+    }
+}
+
+} // namespace
 
 PairReading measurePair(const vision::Detection& left, const vision::Detection& right,
                         const DistanceModel& model) {
@@ -19,11 +55,17 @@ PairReading measurePair(const vision::Detection& left, const vision::Detection& 
         return r;
     }
     r.areaMean = 0.5 * (left.blob->area + right.blob->area);
-    r.distanceCm = model.distanceCm(*left.blob, *right.blob);
-    if (!r.distanceCm)
+    Estimate e = model.estimate(*left.blob, *right.blob);
+    r.distanceCm = e.distanceCm;
+    r.methods = std::move(e.methods);
+    if (!r.distanceCm) {
         r.status = Status::OutOfRange; // no real root: far outside anything calibrated
-    else
-        r.status = model.span().contains(*r.distanceCm) ? Status::Ok : Status::OutOfRange;
+        return r;
+    }
+    r.uncertaintyCm = e.uncertaintyCm;
+    r.method = std::move(e.method);
+    r.status = e.inSpan ? Status::Ok : Status::OutOfRange;
+    r.size = pairSize(*left.blob, *right.blob, model, *r.distanceCm);
     return r;
 }
 
@@ -31,13 +73,23 @@ Reading combine(std::span<const PairReading> pairs, const DistanceModel& model,
                 std::optional<std::size_t> minMeasured) {
     Reading reading;
     reading.pairs = pairs.size();
-    std::vector<double> distances, leftAreas, rightAreas;
+    std::vector<double> distances, leftAreas, rightAreas, widths, heights;
+    double sumVariance = 0;
     std::map<Status, std::size_t> failures;
     for (const PairReading& p : pairs) {
         if (p.distanceCm) {
             distances.push_back(*p.distanceCm);
             leftAreas.push_back(p.left.blob->area);
             rightAreas.push_back(p.right.blob->area);
+            if (std::isfinite(p.uncertaintyCm))
+                sumVariance += p.uncertaintyCm * p.uncertaintyCm;
+            addMethods(reading.method, p.method);
+            if (p.size) {
+                widths.push_back(p.size->widthCm);
+                heights.push_back(p.size->heightCm);
+                if (!reading.shape || p.size->shape == ShapeKind::Polygon)
+                    reading.shape = p.size->shape;
+            }
         } else {
             ++failures[p.status];
         }
@@ -49,11 +101,18 @@ Reading combine(std::span<const PairReading> pairs, const DistanceModel& model,
         reading.distance = summarize(distances);
         reading.leftArea = summarize(leftAreas);
         reading.rightArea = summarize(rightAreas);
+        reading.widthCm = summarize(widths);
+        reading.heightCm = summarize(heights);
         reading.distanceCm = reading.distance.mean;
+        const double n = static_cast<double>(reading.measured);
+        reading.uncertaintyCm =
+            std::max(reading.distance.standardError, std::sqrt(sumVariance / n) / std::sqrt(n));
         reading.status =
             model.span().contains(reading.distance.mean) ? Status::Ok : Status::OutOfRange;
         return reading;
     }
+    reading.method.clear();
+    reading.shape.reset();
     std::size_t best = 0;
     for (const auto& [status, count] : failures)
         if (count > best || (count == best && moreInformative(reading.status, status) == status)) {

@@ -3,8 +3,11 @@
 
 #include <optional>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "app/ranging/model.h"
+#include "app/ranging/outline.h"
 #include "app/ranging/statistics.h"
 #include "app/ranging/status.h"
 #include "app/vision/target.h"
@@ -14,12 +17,18 @@ namespace rangefinder::ranging {
 struct PairReading {
     Status status = Status::NoTarget;
     vision::Detection left, right;
-    double areaMean = 0;              // the virtual centre camera; 0 unless both measured
-    std::optional<double> distanceCm; // the model's root, also when out of range
+    double areaMean = 0;                 // the virtual centre camera; 0 unless both measured
+    std::optional<double> distanceCm;    // the model's root, also when out of range
+    double uncertaintyCm = 0;            // one standard deviation of distanceCm (0 without one)
+    std::string method;                  // the methods that made distanceCm, joined by '+'
+    std::vector<MethodEstimate> methods; // each method's own answer, used or not
+    // The target's size, when the model knows the cameras' intrinsics (stereo calibration):
+    // the mean of what the two cameras see.
+    std::optional<ObjectSize> size;
 };
 
-// Both sides measured -> the model's distance, ok or out_of_range by its span; otherwise
-// the more informative of the two sides' failures.
+// Both sides measured -> the model's distance, ok or out_of_range by whether its methods were
+// inside their spans; otherwise the more informative of the two sides' failures.
 PairReading measurePair(const vision::Detection& left, const vision::Detection& right,
                         const DistanceModel& model);
 
@@ -30,6 +39,13 @@ struct Reading {
     Summary distance;         // over the measured pairs
     Summary leftArea, rightArea;
     std::optional<double> distanceCm; // distance.mean when measured > 0
+    // The larger of s / sqrt(n) and the pairs' RMS uncertainty / sqrt(n): the mean's standard
+    // deviation, by the scatter seen or by what the model says of each pair.
+    double uncertaintyCm = 0;
+    std::string method; // every method any measured pair used, joined by '+'
+    // The object's width and height over the pairs that had a size (robot paper eq. 2-4).
+    std::optional<ShapeKind> shape;
+    Summary widthCm, heightCm;
 };
 
 // Combines repeated pairs of one aim. The reading is measured when at least `minMeasured`

@@ -1,0 +1,146 @@
+// Inverse-variance fusion of distance methods, and the models of a calibration profile.
+#include "app/ranging/fused_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/ranging/area_cubic_model.h"
+#include "app/ranging/area_pinhole_model.h"
+#include "app/ranging/stereo_model.h"
+
+namespace rangefinder::ranging {
+namespace {
+
+// A fit's RMS residual as its relative uncertainty, but never zero: a perfect fit to a
+// handful of pairs says little about the next one.
+double floorUncertainty(const FitResiduals& r) {
+    return std::max(r.rmsPct / 100, 1e-4);
+}
+
+} // namespace
+
+FusedModel::FusedModel(std::vector<FusionPart> parts, std::string name,
+                       std::optional<cv::Size> imageSize)
+    : parts_(std::move(parts)), name_(std::move(name)), imageSize_(imageSize) {}
+
+Span FusedModel::span() const {
+    Span s{0, 0};
+    bool first = true;
+    for (const FusionPart& p : parts_) {
+        const Span ps = p.model->span();
+        s = first ? ps : Span{std::min(s.minCm, ps.minCm), std::max(s.maxCm, ps.maxCm)};
+        first = false;
+    }
+    return s;
+}
+
+bool FusedModel::usesAreasOnly() const {
+    return std::all_of(parts_.begin(), parts_.end(),
+                       [](const FusionPart& p) { return p.model->usesAreasOnly(); });
+}
+
+const CameraIntrinsics* FusedModel::intrinsics(Side side) const {
+    for (const FusionPart& p : parts_)
+        if (const CameraIntrinsics* i = p.model->intrinsics(side))
+            return i;
+    return nullptr;
+}
+
+std::optional<std::string> FusedModel::frameSizeError(cv::Size size) const {
+    if (imageSize_ && *imageSize_ != size)
+        return "the area calibration is for " + std::to_string(imageSize_->width) + "x" +
+               std::to_string(imageSize_->height) + " frames, these are " +
+               std::to_string(size.width) + "x" + std::to_string(size.height);
+    for (const FusionPart& p : parts_)
+        if (auto error = p.model->frameSizeError(size))
+            return error;
+    return std::nullopt;
+}
+
+Estimate FusedModel::estimate(const vision::Blob& left, const vision::Blob& right) const {
+    Estimate e;
+    for (const FusionPart& p : parts_) {
+        if (p.discOnly && !(left.round && right.round))
+            continue;
+        const Estimate part = p.model->estimate(left, right);
+        for (const MethodEstimate& m : part.methods)
+            if (std::isfinite(m.uncertaintyCm) && m.uncertaintyCm > 0)
+                e.methods.push_back(m);
+    }
+    if (e.methods.empty())
+        return e;
+    e.inSpan = std::any_of(e.methods.begin(), e.methods.end(),
+                           [](const MethodEstimate& m) { return m.inSpan; });
+    double sumW = 0, sumWd = 0;
+    std::vector<const MethodEstimate*> used;
+    for (const MethodEstimate& m : e.methods) {
+        if (e.inSpan && !m.inSpan)
+            continue;
+        const double w = 1 / (m.uncertaintyCm * m.uncertaintyCm);
+        sumW += w;
+        sumWd += w * m.distanceCm;
+        used.push_back(&m);
+        e.method += (e.method.empty() ? "" : "+") + m.method;
+    }
+    const double d = sumWd / sumW;
+    double chi2 = 0;
+    for (const MethodEstimate* m : used)
+        chi2 += std::pow((m->distanceCm - d) / m->uncertaintyCm, 2);
+    const double birge = used.size() > 1 ? std::sqrt(chi2 / double(used.size() - 1)) : 1.0;
+    e.distanceCm = d;
+    e.uncertaintyCm = std::max(1.0, birge) / std::sqrt(sumW);
+    return e;
+}
+
+tl::expected<std::unique_ptr<DistanceModel>, std::string>
+makeCalibratedModel(const std::optional<AreaCalibration>& area,
+                    const std::optional<StereoCalibration>& stereo, AreaFit fit, Methods methods) {
+    std::vector<FusionPart> parts;
+    std::optional<cv::Size> imageSize;
+    if (methods != Methods::Stereo) {
+        if (!area) {
+            if (methods == Methods::Area)
+                return tl::unexpected(
+                    std::string("the profile has no area fits (run rangefinder calibrate on it)"));
+        } else {
+            imageSize = area->imageSize;
+            auto add = [&](std::unique_ptr<DistanceModel> m) {
+                parts.push_back({std::move(m), true});
+            };
+            switch (fit) {
+            case AreaFit::Pinhole:
+                for (const auto& [f, source, name] :
+                     {std::tuple{&area->pinholeLeft, AreaSource::Left, "pinhole_left"},
+                      std::tuple{&area->pinholeRight, AreaSource::Right, "pinhole_right"}})
+                    add(std::make_unique<AreaPinholeModel>(f->fit, area->span, name, source,
+                                                           floorUncertainty(f->residuals)));
+                break;
+            case AreaFit::Cubic:
+                for (const auto& [f, source, name] :
+                     {std::tuple{&area->cubicLeft, AreaSource::Left, "cubic_left"},
+                      std::tuple{&area->cubicRight, AreaSource::Right, "cubic_right"}})
+                    add(std::make_unique<AreaCubicModel>(f->cubic, area->span, name, source,
+                                                         floorUncertainty(f->residuals)));
+                break;
+            case AreaFit::CentreCubic:
+                add(std::make_unique<AreaCubicModel>(
+                    area->cubicCentre.cubic, area->span, "cubic_centre", AreaSource::Centre,
+                    floorUncertainty(area->cubicCentre.residuals)));
+                break;
+            }
+        }
+    }
+    if (methods != Methods::Area) {
+        if (stereo)
+            parts.push_back({std::make_unique<StereoModel>(*stereo), false});
+        else if (methods == Methods::Stereo)
+            return tl::unexpected(std::string(
+                "the profile has no stereo calibration (run rangefinder calibrate-stereo on it)"));
+    }
+    if (parts.empty())
+        return tl::unexpected(
+            std::string("the profile has neither area fits nor a stereo calibration"));
+    return std::make_unique<FusedModel>(std::move(parts), "fused", imageSize);
+}
+
+} // namespace rangefinder::ranging
