@@ -1,7 +1,8 @@
-# Settings: /etc/rangefinder/rangefinder.toml (toml++) -> one Config, with file:line errors.
+# Settings: /etc/rangefinder/rangefinder.toml (toml++) -> one Config, with file:line errors;
+# calibration profiles and the distance model they describe.
 find_package(tomlplusplus REQUIRED)
 
-add_library(rangefinder_config config.cpp schema.cpp)
+add_library(rangefinder_config config.cpp schema.cpp profile.cpp)
 target_include_directories(rangefinder_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_config
     PUBLIC rangefinder_vision rangefinder_ranging rangefinder_appliance tl::expected

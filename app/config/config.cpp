@@ -284,6 +284,8 @@ tl::expected<Config, std::string> parse(std::string_view text, const std::string
             loader.failKey(*bad);
         else if (config.ranging.span.minCm >= config.ranging.span.maxCm)
             loader.failKey("ranging.span_min_cm: must be less than ranging.span_max_cm");
+        else if (config.ranging.methods != ranging::Methods::All && config.ranging.profile.empty())
+            loader.failKey("ranging.methods: only \"all\" without a ranging.profile");
         else if (config.appliance.gestures.veryLongPress <= config.appliance.gestures.longPress)
             loader.failKey("measure.very_long_press_ms: must be longer than long_press_ms");
         else if (!log::validLevels(config.log.levels))
@@ -297,7 +299,7 @@ tl::expected<Config, std::string> parse(std::string_view text, const std::string
     return config;
 }
 
-tl::expected<Config, std::string> load(const std::filesystem::path& path) {
+tl::expected<std::string, std::string> readText(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in)
         return tl::unexpected(path.string() + ": cannot open: " + std::strerror(errno));
@@ -305,7 +307,12 @@ tl::expected<Config, std::string> load(const std::filesystem::path& path) {
     text << in.rdbuf();
     if (in.bad())
         return tl::unexpected(path.string() + ": read error: " + std::strerror(errno));
-    return parse(text.str(), path.string());
+    return text.str();
+}
+
+tl::expected<Config, std::string> load(const std::filesystem::path& path) {
+    return readText(path).and_then(
+        [&](const std::string& text) { return parse(text, path.string()); });
 }
 
 std::string example() {

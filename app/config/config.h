@@ -10,6 +10,7 @@
 
 #include "app/appliance/settings.h"
 #include "app/ranging/area_cubic_model.h"
+#include "app/ranging/fused_model.h"
 #include "app/vision/settings.h"
 
 namespace rangefinder::config {
@@ -19,6 +20,9 @@ inline constexpr const char* kDefaultPath = "/etc/rangefinder/rangefinder.toml";
 struct RangingSettings {
     ranging::Span span;                                    // the calibrated range, cm
     std::array<double, 4> cubic = ranging::kThesisCubic.c; // area(x) = c0 + c1 x + c2 x^2 + c3 x^3
+    std::string profile; // a calibration profile (TOML); empty: the cubic above
+    ranging::AreaFit areaFit = ranging::AreaFit::Pinhole; // with a profile: which area fit
+    ranging::Methods methods = ranging::Methods::All;     // with a profile: which methods
 };
 
 struct HistorySettings {
@@ -49,6 +53,9 @@ struct Config {
 // "SOURCE:LINE: KEY: what is wrong" — a TOML syntax error, an unknown key (with the
 // nearest known one), a wrong type or a value out of range.
 tl::expected<Config, std::string> parse(std::string_view text, const std::string& source);
+
+// A whole file's bytes; the error names the file and says why (strerror).
+tl::expected<std::string, std::string> readText(const std::filesystem::path& path);
 
 // Reads and parses a file; a missing or unreadable file is an error naming it.
 tl::expected<Config, std::string> load(const std::filesystem::path& path);

@@ -22,6 +22,13 @@ void describe(Config& c, Binder& b) {
              "4*pi*area/hull perimeter^2 a blob needs to be the disc (square: 0.79)");
     b.integer("border_margin_px", v.borderMarginPx, 0, 100,
               "a blob this close to the edge is cut off");
+    b.enumeration("target_shape", v.targetShape,
+                  Choices<vision::TargetShape>{{"disc", vision::TargetShape::Disc},
+                                               {"any", vision::TargetShape::Any}},
+                  "disc: only a round target is measured; any: any red object (size, stereo "
+                  "only)");
+    b.boolean("subpixel_edge", v.subpixelEdge,
+              "fit the target's sub-pixel edge (stereo centres, object size)");
 
     b.section("ranging", "From the two blob areas to a distance: area = c0 + c1 x + c2 x^2 + "
                          "c3 x^3 (x in cm, thesis eq. 3.2).");
@@ -32,6 +39,20 @@ void describe(Config& c, Binder& b) {
              "nearest calibrated distance (below: \"<25 cm\")");
     b.number("span_max_cm", c.ranging.span.maxCm, 0, 10000,
              "farthest calibrated distance (above: \">50 cm\")");
+    b.text("profile", c.ranging.profile,
+           "calibration profile from `rangefinder calibrate` / `calibrate-stereo` (relative to\n"
+           "this file); empty: the cubic and span above");
+    b.enumeration("area_fit", c.ranging.areaFit,
+                  Choices<ranging::AreaFit>{{"pinhole", ranging::AreaFit::Pinhole},
+                                            {"cubic", ranging::AreaFit::Cubic},
+                                            {"centre_cubic", ranging::AreaFit::CentreCubic}},
+                  "with a profile: the area model, per camera (pinhole, cubic) or of the mean "
+                  "area");
+    b.enumeration("methods", c.ranging.methods,
+                  Choices<ranging::Methods>{{"all", ranging::Methods::All},
+                                            {"area", ranging::Methods::Area},
+                                            {"stereo", ranging::Methods::Stereo}},
+                  "with a profile: the methods fused by their variances");
 
     appliance::ApplianceSettings& a = c.appliance;
     b.section("measure", "What a press of the trigger does.");
