@@ -1,11 +1,13 @@
 # The `rangefinder` command: a thin main over a library of subcommands (tested in-process).
-add_library(rangefinder_cli cli.cpp output.cpp solve_command.cpp measure_command.cpp
+add_library(rangefinder_cli cli.cpp output.cpp gnuplot.cpp solve_command.cpp measure_command.cpp
             config_command.cpp press_command.cpp list_cameras_command.cpp history_command.cpp
-            measure_dataset.cpp report_command.cpp)
+            measure_dataset.cpp report_command.cpp calibrate_command.cpp
+            calibrate_stereo_command.cpp)
 target_include_directories(rangefinder_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_cli
     PUBLIC rangefinder_ranging rangefinder_vision rangefinder_camera rangefinder_config
-    PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json rangefinder_gpio rangefinder_history)
+    PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json rangefinder_gpio rangefinder_history
+            opencv_calib3d)
 target_compile_definitions(rangefinder_cli PRIVATE RANGEFINDER_VERSION="${PROJECT_VERSION}")
 
 add_executable(rangefinder main.cpp)

@@ -25,6 +25,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addListCamerasCommand(app, action);
     addHistoryCommand(app, action);
     addReportCommand(app, action);
+    addCalibrateCommand(app, action);
+    addCalibrateStereoCommand(app, action);
 
     try {
         app.parse(argc, argv);

@@ -25,6 +25,8 @@ void addMeasureCommand(CLI::App& app, Action& action);
 void addConfigCommand(CLI::App& app, Action& action);
 void addHistoryCommand(CLI::App& app, Action& action);
 void addReportCommand(CLI::App& app, Action& action);
+void addCalibrateCommand(CLI::App& app, Action& action);
+void addCalibrateStereoCommand(CLI::App& app, Action& action);
 
 // The settings named by a --config option: the file, or the defaults when none is given.
 tl::expected<config::Config, std::string> loadConfigOption(const std::string& path);

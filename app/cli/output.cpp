@@ -10,18 +10,27 @@
 #include "app/ranging/statistics.h"
 
 namespace rangefinder::cli {
-namespace {
-
 std::string fixed(double x, int decimals) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
     return buf;
 }
 
+namespace {
+
 // A distance as the manifest would write it: one decimal (the thesis' 27.5), or two when
 // the distance needs them (26.25 is not 26.2).
 std::string distanceText(double cm) {
     return std::abs(cm * 10 - std::round(cm * 10)) < 1e-6 ? fixed(cm, 1) : fixed(cm, 2);
+}
+
+// " (pinhole_left+pinhole_right)": the methods the pairs used, when not the model alone.
+std::string methodsOf(std::span<const Row> rows, const ranging::DistanceModel& model) {
+    std::vector<ranging::PairReading> pairs;
+    for (const Row& r : rows)
+        pairs.push_back(r.pair);
+    const std::string methods = ranging::combine(pairs, model, 1).method;
+    return methods.empty() || methods == model.name() ? std::string() : " (" + methods + ")";
 }
 
 } // namespace
@@ -53,6 +62,32 @@ Json pairJson(const ranging::PairReading& pair, std::optional<double> actualCm) 
     j["area_mean"] = rounded(pair.areaMean, 1);
     j["left"] = sideJson(pair.left);
     j["right"] = sideJson(pair.right);
+    const bool measured = pair.distanceCm.has_value();
+    j["method"] = measured ? Json(pair.method) : Json(nullptr);
+    j["uncertainty_cm"] = measured && std::isfinite(pair.uncertaintyCm)
+                              ? Json(rounded(pair.uncertaintyCm, 4))
+                              : Json(nullptr);
+    Json methods = Json::array();
+    for (const ranging::MethodEstimate& m : pair.methods)
+        methods.push_back({{"method", m.method},
+                           {"distance_cm", rounded(m.distanceCm, 3)},
+                           {"uncertainty_cm", rounded(m.uncertaintyCm, 4)},
+                           {"in_span", m.inSpan}});
+    j["methods"] = methods;
+    if (pair.size) {
+        j["size_cm"] = {{"width", rounded(pair.size->widthCm, 3)},
+                        {"height", rounded(pair.size->heightCm, 3)}};
+        j["shape"] = pair.size->shape == ranging::ShapeKind::Disc ? "disc" : "polygon";
+        if (pair.size->shape == ranging::ShapeKind::Polygon) {
+            Json vertices = Json::array();
+            for (const cv::Point2d& v : pair.size->verticesCm)
+                vertices.push_back({rounded(v.x, 3), rounded(v.y, 3)});
+            j["vertices"] = vertices;
+        }
+    } else {
+        j["size_cm"] = nullptr;
+        j["shape"] = nullptr;
+    }
     if (actualCm) {
         j["actual_cm"] = *actualCm;
         j["error_pct"] = pair.distanceCm
@@ -64,12 +99,21 @@ Json pairJson(const ranging::PairReading& pair, std::optional<double> actualCm) 
 
 std::string pairText(const ranging::PairReading& pair, std::optional<double> actualCm) {
     std::string s = pair.distanceCm ? fixed(*pair.distanceCm, 2) + " cm" : std::string("-");
+    if (pair.distanceCm && std::isfinite(pair.uncertaintyCm))
+        s += " +- " + fixed(pair.uncertaintyCm, pair.uncertaintyCm < 0.1 ? 3 : 2);
     s += "  " + std::string(toString(pair.status));
+    if (pair.distanceCm)
+        s += "  [" + pair.method + "]";
     auto side = [](const vision::Detection& d) {
         return d.blob ? fixed(d.blob->area, 0) + " px"
                       : std::string(toString(ranging::fromTarget(d.status)));
     };
     s += "  (left " + side(pair.left) + ", right " + side(pair.right) + ")";
+    if (pair.size)
+        s += pair.size->shape == ranging::ShapeKind::Disc
+                 ? "  disc " + fixed(pair.size->widthCm, 2) + " cm"
+                 : "  " + fixed(pair.size->widthCm, 2) + " x " + fixed(pair.size->heightCm, 2) +
+                       " cm, " + std::to_string(pair.size->verticesCm.size()) + " corners";
     if (actualCm && pair.distanceCm)
         s += "  actual " + fixed(*actualCm, 2) + " cm, error " +
              fixed(ranging::errorPercent(*pair.distanceCm, *actualCm), 2) + " %";
@@ -122,7 +166,10 @@ std::vector<TableRow> tableRows(std::span<const Row> rows, const ranging::Distan
         t.leftArea = meanLeft.area;
         t.rightArea = meanRight.area;
         t.meanArea = 0.5 * (meanLeft.area + meanRight.area);
-        t.distanceCm = model.distanceCm(meanLeft, meanRight);
+        if (model.usesAreasOnly())
+            t.distanceCm = model.distanceCm(meanLeft, meanRight);
+        // A model that needs each pair's outline (stereo) has no "mean pair": the mean of the
+        // pairs' distances instead (and where the mean pair has no root).
         if (!t.distanceCm)
             t.distanceCm = mean(distances);
         if (actual)
@@ -190,7 +237,71 @@ void writeTable(std::ostream& out, std::span<const Row> rows, const ranging::Dis
     if (e.rows > 0)
         out << "max |error| " << fixed(e.maxPct, 2) << " % (at " << distanceText(*e.worstActualCm)
             << " cm), mean |error| " << fixed(e.meanPct, 2) << " % over " << e.rows
-            << " distances; model " << model.name() << "\n";
+            << " distances; model " << model.name() << methodsOf(rows, model) << "\n";
+}
+
+std::vector<SizeRow> sizeRows(std::span<const Row> rows) {
+    std::map<std::optional<double>, std::vector<const Row*>> groups;
+    for (const Row& r : rows)
+        groups[r.actualCm].push_back(&r);
+    std::vector<SizeRow> out;
+    for (const auto& [actual, group] : groups) {
+        SizeRow t;
+        t.actualCm = actual;
+        t.pairs = group.size();
+        std::vector<double> widths, heights;
+        for (const Row* r : group) {
+            if (r->actualWidthCm)
+                t.actualWidthMm = 10 * *r->actualWidthCm;
+            if (!r->pair.size)
+                continue;
+            widths.push_back(10 * r->pair.size->widthCm);
+            heights.push_back(10 * r->pair.size->heightCm);
+        }
+        t.widthMm = ranging::summarize(widths);
+        t.heightMm = ranging::summarize(heights);
+        for (const double w : widths)
+            t.sumSquaresMm2 += (w - t.widthMm.mean) * (w - t.widthMm.mean);
+        if (t.actualWidthMm && t.widthMm.n > 0)
+            t.errorPct = ranging::errorPercent(t.widthMm.mean, *t.actualWidthMm);
+        out.push_back(t);
+    }
+    return out;
+}
+
+void writeSizeTable(std::ostream& out, std::span<const Row> rows) {
+    char line[256];
+    const char* const header = "%6s %9s %10s %8s %8s %18s %16s %7s %9s\n";
+    std::snprintf(line, sizeof line, header, "d(m)", "mean(mm)", "sum sq", "s_x(mm)", "3s_x(mm)",
+                  "x(mm)", "height(mm)", "n", "error(%)");
+    out << line;
+    double worst = -1;
+    std::optional<double> worstAt;
+    for (const SizeRow& t : sizeRows(rows)) {
+        const std::string d = t.actualCm ? fixed(*t.actualCm / 100, 2) : std::string("-");
+        const std::string n = std::to_string(t.widthMm.n) + "/" + std::to_string(t.pairs);
+        if (t.widthMm.n == 0) {
+            std::snprintf(line, sizeof line, header, d.c_str(), "-", "-", "-", "-", "-", "-",
+                          n.c_str(), "-");
+            out << line;
+            continue;
+        }
+        const std::string x = fixed(t.widthMm.mean, 1) + " +- " + fixed(t.widthMm.standardError, 1);
+        const std::string h =
+            fixed(t.heightMm.mean, 1) + " +- " + fixed(t.heightMm.standardError, 1);
+        const std::string e = t.errorPct ? fixed(*t.errorPct, 2) : std::string("-");
+        std::snprintf(line, sizeof line, "%6s %9.1f %10.1f %8.2f %8.2f %18s %16s %7s %9s\n",
+                      d.c_str(), t.widthMm.mean, t.sumSquaresMm2, t.widthMm.standardError,
+                      t.widthMm.threeSigma, x.c_str(), h.c_str(), n.c_str(), e.c_str());
+        out << line;
+        if (t.errorPct && std::abs(*t.errorPct) > worst) {
+            worst = std::abs(*t.errorPct);
+            worstAt = t.actualCm;
+        }
+    }
+    if (worstAt)
+        out << "max |width error| " << fixed(worst, 2) << " % (at " << fixed(*worstAt / 100, 2)
+            << " m)\n";
 }
 
 Json summaryJson(std::span<const Row> rows) {

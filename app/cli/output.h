@@ -15,6 +15,9 @@ namespace rangefinder::cli {
 
 using Json = nlohmann::ordered_json;
 
+// x written with `decimals` places ("%.*f").
+std::string fixed(double x, int decimals);
+
 // x rounded to `decimals` places, so JSON shows 32.581 rather than 32.58123456789.
 double rounded(double x, int decimals);
 
@@ -32,6 +35,7 @@ std::string pairText(const ranging::PairReading& pair, std::optional<double> act
 struct Row {
     std::optional<double> actualCm;
     ranging::PairReading pair;
+    std::optional<double> actualWidthCm; // the manifest's width_cm column, when it has one
 };
 
 // One line of the thesis' tables: the repeats at one actual distance (Tables 4.1-4.3 average
@@ -62,6 +66,22 @@ TableError tableError(std::span<const TableRow> table);
 // The thesis' tables 4.1-4.5 side by side: actual, left area, right area, mean area, distance,
 // error %, s/sqrt(n), measured/pairs and status; then a line with the largest and mean |error|.
 void writeTable(std::ostream& out, std::span<const Row> rows, const ranging::DistanceModel& model);
+
+// One line of the robot paper's Table I: the object's width over the repeats at one distance.
+struct SizeRow {
+    std::optional<double> actualCm;
+    std::size_t pairs = 0;    // rows in the group
+    ranging::Summary widthMm; // over the rows with a size (eq. 2-4)
+    double sumSquaresMm2 = 0; // sum of (x_k - mean)^2, the paper's third column
+    ranging::Summary heightMm;
+    std::optional<double> actualWidthMm;
+    std::optional<double> errorPct; // of the mean width, when the manifest has width_cm
+};
+std::vector<SizeRow> sizeRows(std::span<const Row> rows);
+
+// Table I's layout: d (m), mean (mm), sum of squares, s_x = s/sqrt(n), 3 s_x, x +- s_x; then
+// the height as mean +- s_x, n, and the error of the mean width against width_cm.
+void writeSizeTable(std::ostream& out, std::span<const Row> rows);
 
 // The dataset summary: {"summary":{"count","ok","max_error_pct","mean_error_pct"}}; the
 // error figures are of |error| over the rows with both a distance and an actual distance

@@ -3,25 +3,17 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <memory>
 #include <sstream>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include "app/cli/cli.h"
 #include "app/cli/commands.h"
+#include "app/cli/gnuplot.h"
 #include "app/cli/measure_dataset.h"
 #include "app/cli/output.h"
 #include "app/ranging/area_cubic_model.h"
-
-extern char** environ;
 
 namespace rangefinder::cli {
 namespace {
@@ -31,14 +23,6 @@ struct ReportOptions {
     std::string gnuplot = "gnuplot";
     int width = 900, height = 1000;
 };
-
-// A gnuplot single-quoted string: only ' itself needs escaping, as ''.
-std::string quoted(const std::string& s) {
-    std::string q = "'";
-    for (const char c : s)
-        q += c == '\'' ? std::string("''") : std::string(1, c);
-    return q + "'";
-}
 
 // The generated script: the measurements as inline data blocks, then the two panels.
 std::string plotScript(const ReportOptions& opt, const std::string& title,
@@ -55,10 +39,7 @@ std::string plotScript(const ReportOptions& opt, const std::string& title,
     lo = std::floor(lo - 2);
     hi = std::ceil(hi + 2);
 
-    s << "set encoding utf8\n"
-      << "set terminal pngcairo size " << opt.width << "," << opt.height
-      << " font 'DejaVu Sans,11' noenhanced\n"
-      << "set output " << quoted(opt.plot) << "\n";
+    s << gnuplot::pngTerminal(opt.plot, opt.width, opt.height);
     // Each pair: actual, left area, right area, mean area, distance, error %.
     s << "$pairs << EOD\n";
     for (const Row& r : rows)
@@ -79,7 +60,7 @@ std::string plotScript(const ReportOptions& opt, const std::string& title,
     const auto& c = model.cubic().c;
     s << "model(x) = " << c[3] << "*x**3 + " << c[2] << "*x**2 + " << c[1] << "*x + " << c[0]
       << "\n";
-    s << "set multiplot layout 2,1 title " << quoted(title) << "\n"
+    s << "set multiplot layout 2,1 title " << gnuplot::quoted(title) << "\n"
       << "set grid\n"
       << "set lmargin 12\nset rmargin 4\n"
       << "set xrange [" << lo << ":" << hi << "]\n"
@@ -108,58 +89,6 @@ std::string plotScript(const ReportOptions& opt, const std::string& title,
       << "unset multiplot\n"
       << "set output\n";
     return s.str();
-}
-
-// A temporary file that is removed again; path() is empty when it could not be made.
-class TempFile {
-public:
-    explicit TempFile(const std::string& suffix) {
-        std::string name =
-            (std::filesystem::temp_directory_path() / ("rangefinder-report-XXXXXX" + suffix))
-                .string();
-        const int fd = mkstemps(name.data(), static_cast<int>(suffix.size()));
-        if (fd >= 0) {
-            ::close(fd);
-            path_ = name;
-        }
-    }
-    ~TempFile() {
-        if (!path_.empty())
-            std::remove(path_.c_str());
-    }
-    TempFile(const TempFile&) = delete;
-    TempFile& operator=(const TempFile&) = delete;
-    const std::string& path() const { return path_; }
-
-private:
-    std::string path_;
-};
-
-std::string readAll(const std::string& path) {
-    std::ifstream in(path);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// Runs `program script` with stderr to `log`; the exit status, or -errno if it did not start.
-int runGnuplot(const std::string& program, const std::string& script, const std::string& log) {
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_TRUNC, 0);
-    std::string arg0 = program, arg1 = script;
-    char* argv[] = {arg0.data(), arg1.data(), nullptr};
-    pid_t pid = 0;
-    const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv, environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0)
-        return -rc;
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR)
-            return -errno;
-    if (WIFEXITED(status))
-        return WEXITSTATUS(status);
-    return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
 int report(const ReportOptions& opt, Streams io) {
@@ -201,41 +130,9 @@ int report(const ReportOptions& opt, Streams io) {
                       error.maxPct, error.meanPct, error.rows);
         title += worst;
     }
-    TempFile script(".gp"), log(".log");
-    if (script.path().empty() || log.path().empty()) {
-        io.err << "rangefinder report: cannot create a temporary file in "
-               << std::filesystem::temp_directory_path().string() << ": " << std::strerror(errno)
-               << "\n";
-        return kBadInput;
-    }
-    {
-        std::ofstream out(script.path());
-        out << plotScript(opt, title, measured->rows, table, model);
-        if (!out) {
-            io.err << "rangefinder report: cannot write " << script.path() << "\n";
-            return kBadInput;
-        }
-    }
-    const int rc = runGnuplot(opt.gnuplot, script.path(), log.path());
-    if (rc < 0) {
-        io.err << "rangefinder report: cannot run " << opt.gnuplot << ": " << std::strerror(-rc)
-               << (rc == -ENOENT ? " (install gnuplot-nox: apt-get install gnuplot-nox)" : "")
-               << "\n";
-        std::remove(opt.plot.c_str());
-        return kBadInput;
-    }
-    if (rc != 0) {
-        std::string why = readAll(log.path());
-        while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
-            why.pop_back();
-        io.err << "rangefinder report: " << opt.gnuplot << " failed (exit " << rc << ") drawing "
-               << opt.plot << (why.empty() ? "" : ": ") << why << "\n";
-        std::remove(opt.plot.c_str());
-        return kBadInput;
-    }
-    std::error_code ec;
-    if (std::filesystem::file_size(opt.plot, ec) == 0 || ec) {
-        io.err << "rangefinder report: " << opt.gnuplot << " wrote nothing to " << opt.plot << "\n";
+    if (auto failure = gnuplot::draw(
+            opt.gnuplot, plotScript(opt, title, measured->rows, table, model), opt.plot)) {
+        io.err << "rangefinder report: " << *failure << "\n";
         return kBadInput;
     }
     io.out << "wrote " << opt.plot << ": " << measured->rows.size() << " pairs at " << error.rows

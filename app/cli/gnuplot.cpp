@@ -1,0 +1,122 @@
+// Running gnuplot on a temporary script with posix_spawn, its errors turned into sentences.
+#include "app/cli/gnuplot.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace rangefinder::cli::gnuplot {
+namespace {
+
+// A temporary file that is removed again; path() is empty when it could not be made.
+class TempFile {
+public:
+    explicit TempFile(const std::string& suffix) {
+        std::string name =
+            (std::filesystem::temp_directory_path() / ("rangefinder-plot-XXXXXX" + suffix))
+                .string();
+        const int fd = mkstemps(name.data(), static_cast<int>(suffix.size()));
+        if (fd >= 0) {
+            ::close(fd);
+            path_ = name;
+        }
+    }
+    ~TempFile() {
+        if (!path_.empty())
+            std::remove(path_.c_str());
+    }
+    TempFile(const TempFile&) = delete;
+    TempFile& operator=(const TempFile&) = delete;
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+};
+
+std::string readAll(const std::string& path) {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Runs `program script` with stderr to `log`; the exit status, or -errno if it did not start.
+int run(const std::string& program, const std::string& script, const std::string& log) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_TRUNC, 0);
+    std::string arg0 = program, arg1 = script;
+    char* argv[] = {arg0.data(), arg1.data(), nullptr};
+    pid_t pid = 0;
+    const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0)
+        return -rc;
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR)
+            return -errno;
+    if (WIFEXITED(status))
+        return WEXITSTATUS(status);
+    return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+} // namespace
+
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (const char c : s)
+        q += c == '\'' ? std::string("''") : std::string(1, c);
+    return q + "'";
+}
+
+std::string pngTerminal(const std::string& output, int width, int height) {
+    return "set encoding utf8\nset terminal pngcairo size " + std::to_string(width) + "," +
+           std::to_string(height) + " font 'DejaVu Sans,11' noenhanced\nset output " +
+           quoted(output) + "\n";
+}
+
+std::optional<std::string> draw(const std::string& program, const std::string& script,
+                                const std::string& output) {
+    auto fail = [&](const std::string& why) {
+        std::remove(output.c_str());
+        return why;
+    };
+    TempFile file(".gp"), log(".log");
+    if (file.path().empty() || log.path().empty())
+        return fail("cannot create a temporary file in " +
+                    std::filesystem::temp_directory_path().string() + ": " + std::strerror(errno));
+    {
+        std::ofstream out(file.path());
+        out << script;
+        if (!out)
+            return fail("cannot write " + file.path());
+    }
+    const int rc = run(program, file.path(), log.path());
+    if (rc < 0)
+        return fail("cannot run " + program + ": " + std::strerror(-rc) +
+                    (rc == -ENOENT ? " (install gnuplot-nox: apt-get install gnuplot-nox)" : ""));
+    if (rc != 0) {
+        std::string why = readAll(log.path());
+        while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
+            why.pop_back();
+        return fail(program + " failed (exit " + std::to_string(rc) + ") drawing " + output +
+                    (why.empty() ? "" : ": ") + why);
+    }
+    std::error_code ec;
+    if (std::filesystem::file_size(output, ec) == 0 || ec)
+        return fail(program + " wrote nothing to " + output);
+    return std::nullopt;
+}
+
+} // namespace rangefinder::cli::gnuplot
