@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the recorded-frame datasets in tests/data/ with the stereo scene renderer.
 # Usage: tests/tools/make_datasets.sh [NAME...]   (default: all of them; BUILD_DIR=build)
-# Names: sample exp1 exp2 exp3 exp4 exp5 negatives calib calib_mixed. Same script, same bytes.
+# Names: sample exp1 exp2 exp3 exp4 exp5 negatives calib calib_mixed chess (chess_c270 and
+# chess_mixed) stereo (stereo_c270 and stereo_mixed) board. Same script, same bytes.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${BUILD_DIR:-build}
@@ -186,6 +187,209 @@ three captures each. A model may be fitted on these frames; none is scored on th
         "As calib with the cameras of exp3 (usb5mp left, c270 right)." "$mixed $jitter"
 }
 
+# Chessboard views for calibrate-stereo: a 9x6 board of 25 mm squares (10x7 squares on a white
+# sheet with a 20 mm margin) at 42-85 cm, tilted up to 40 degrees both ways, moved about in
+# the overlap of the two views; one line per view: x,y,z (mm), yaw,pitch,roll (deg).
+chess_poses_c270="0,0,450,0,0,0
+0,0,500,30,0,0
+0,0,500,-30,0,0
+0,0,500,0,30,0
+0,0,500,0,-30,0
+60,40,550,20,20,10
+-60,-40,550,-20,-20,-10
+60,-40,550,20,-20,5
+-60,40,550,-20,20,-5
+0,0,650,35,20,25
+0,0,650,-35,-20,-25
+100,60,700,10,25,0
+-100,-60,700,-10,-25,0
+120,-70,750,25,-10,15
+-120,70,750,-25,10,-15
+30,20,550,10,35,0
+-30,-20,550,-10,-35,0
+0,0,800,15,15,20
+0,0,450,15,-15,-20
+150,0,850,-30,0,0"
+# The narrower usb5mp sees less: the same tilts, a quarter farther and two thirds as far out.
+chess_poses_mixed=$(echo "$chess_poses_c270" |
+    awk -F, '{ printf "%d,%d,%d,%s,%s,%s\n", $1 * 2 / 3, $2 * 2 / 3, $3 * 1.25, $4, $5, $6 }')
+chess_board="cols=9,rows=6,square=25,margin=20"
+
+# chess NAME SEED0 POSES OPTIONS...: one pair per pose line, seeds counting up from SEED0.
+chess() {
+    local name=$1 seed=$2 poses=$3
+    shift 3
+    begin "$name" "left,right,actual_cm,seed,pose"
+    local i=0 pose x y z yaw pitch roll stem
+    while IFS=, read -r x y z yaw pitch roll; do
+        i=$((i + 1))
+        stem=$(printf 'board_%02d' "$i")
+        "$render" --left "$data/$name/${stem}_left.jpg" --right "$data/$name/${stem}_right.jpg" \
+            --no-target --object "chess:$chess_board,x=$x,y=$y,z=$z,yaw=$yaw,pitch=$pitch,roll=$roll" \
+            --seed "$seed" "$@"
+        pose="$x/$y/$z/$yaw/$pitch/$roll"
+        echo "${stem}_left.jpg,${stem}_right.jpg,,$seed,$pose" >>"$data/$name/manifest.csv"
+        seed=$((seed + 1))
+    done <<<"$poses"
+}
+
+# chess_readme NAME TITLE TEXT OPTIONS
+chess_readme() {
+    local name=$1 title=$2 text=$3 options=$4
+    local first seed pose x y z yaw pitch roll
+    first=$(sed -n 2p "$data/$name/manifest.csv")
+    IFS=, read -r _ _ _ seed pose <<<"$first"
+    IFS=/ read -r x y z yaw pitch roll <<<"$pose"
+    cat >"$data/$name/README.md" <<EOF
+# $name: $title
+
+$text
+
+Made by \`tests/tools/make_datasets.sh $name\` with the stereo scene renderer
+(\`tests/tools/render_stereo/\`, built as \`build/tests/tools/render_stereo/render_stereo_scene\`).
+Each row of \`manifest.csv\` is one run, with SEED and the board's POSE x/y/z/yaw/pitch/roll
+(mm, degrees) from the row; \`actual_cm\` is empty (calibrate-stereo needs no distances):
+
+    render_stereo_scene --left LEFT --right RIGHT --no-target \\
+        --object chess:$chess_board,x=X,y=Y,z=Z,yaw=YAW,pitch=PITCH,roll=ROLL --seed SEED $options
+
+The first row, exactly:
+
+    render_stereo_scene --left board_01_left.jpg --right board_01_right.jpg --no-target --object chess:$chess_board,x=$x,y=$y,z=$z,yaw=$yaw,pitch=$pitch,roll=$roll --seed $seed $options
+
+Calibrate on it: \`rangefinder calibrate-stereo --dataset tests/data/$name --board 9x6 --square-mm 25 --out PROFILE.toml\`.
+EOF
+}
+
+make_chess() {
+    chess chess_c270 9000 "$chess_poses_c270"
+    chess_readme chess_c270 "chessboard views of the identical-camera rig, for calibrate-stereo" \
+        "Two C270-like cameras 80 mm apart (the rig of exp2 and stereo_c270); twenty views of a
+9x6 chessboard (25 mm squares) at 42-85 cm, tilted up to 40 degrees." ""
+    # shellcheck disable=SC2086
+    chess chess_mixed 9100 "$chess_poses_mixed" $mixed $knocked
+    chess_readme chess_mixed "chessboard views of the two-camera rig, for calibrate-stereo" \
+        "The cameras of exp3 (usb5mp left, c270 right), knocked about a degree on their mounts as in
+exp5 (the rig of stereo_mixed); the same twenty views a quarter farther away." "$mixed $knocked"
+}
+
+# The stereo test sets: the disc at 15-200 cm, on the centre line and at two places off it
+# (60 % of the way to the edge of what both cameras see, up-right and down-left) where it
+# fits. Near the rig a smaller disc: 40 mm at 15 cm, 60 mm at 20 cm (stereo needs no size).
+stereo_distances="15 20 25 30 40 50 60 75 100 125 150 175 200"
+
+# stereo_set NAME SEED0 HALF_FOV_X HALF_FOV_Y OPTIONS...: HALF_FOV_* are the tangents of the
+# narrower camera's half fields of view.
+stereo_set() {
+    local name=$1 seed=$2 hx=$3 hy=$4
+    shift 4
+    begin "$name" "left,right,actual_cm,seed,offset_mm,diameter_mm"
+    local z d positions p ox oy stem i
+    for z in $stereo_distances; do
+        d=82
+        [ "$z" = 15 ] && d=40
+        [ "$z" = 20 ] && d=60
+        # The largest offsets at which the disc is whole in both views, with 5 % to spare.
+        positions=$(awk -v z="$z" -v d="$d" -v hx="$hx" -v hy="$hy" 'BEGIN {
+            mx = 0.95 * hx * z * 10 - 40 - d / 2; my = 0.95 * hy * z * 10 - d / 2;
+            print "0,0";
+            if (mx > 5 && my > 5) {
+                printf "%.0f,%.0f\n", 0.6 * mx, -0.6 * my;
+                printf "%.0f,%.0f\n", -0.6 * mx, 0.6 * my;
+            } }')
+        i=0
+        for p in $positions; do
+            i=$((i + 1))
+            IFS=, read -r ox oy <<<"$p"
+            stem=$(printf '%scm_%d' "$z" "$i")
+            "$render" --left "$data/$name/${stem}_left.jpg" --right "$data/$name/${stem}_right.jpg" \
+                --target-cm "$z" --target-offset-mm "$ox,$oy" --target-diameter-mm "$d" \
+                --background-mm 3000 --seed "$seed" "$@"
+            echo "${stem}_left.jpg,${stem}_right.jpg,$z,$seed,$ox/$oy,$d" >>"$data/$name/manifest.csv"
+            seed=$((seed + 1))
+        done
+    done
+}
+
+# stereo_readme NAME TITLE TEXT OPTIONS
+stereo_readme() {
+    local name=$1 title=$2 text=$3 options=$4
+    local first l r z s offset d
+    first=$(sed -n 2p "$data/$name/manifest.csv")
+    IFS=, read -r l r z s offset d <<<"$first"
+    cat >"$data/$name/README.md" <<EOF
+# $name: $title
+
+$text
+
+Made by \`tests/tools/make_datasets.sh $name\` with the stereo scene renderer
+(\`tests/tools/render_stereo/\`, built as \`build/tests/tools/render_stereo/render_stereo_scene\`).
+Each row of \`manifest.csv\` is one run, with ACTUAL_CM, SEED, the offset X/Y (mm) and the disc's
+diameter from the row:
+
+    render_stereo_scene --left LEFT --right RIGHT --target-cm ACTUAL_CM --target-offset-mm X,Y \\
+        --target-diameter-mm DIAMETER --background-mm 3000 --seed SEED $options
+
+The first row, exactly:
+
+    render_stereo_scene --left $l --right $r --target-cm $z --target-offset-mm ${offset/\//,} --target-diameter-mm $d --background-mm 3000 --seed $s $options
+
+Measure it with stereo alone: \`rangefinder measure --dataset tests/data/$name --profile PROFILE.toml --methods stereo --json\`.
+EOF
+}
+
+make_stereo() {
+    stereo_set stereo_c270 9200 0.568 0.426
+    stereo_readme stereo_c270 "the disc at 15-200 cm before two identical cameras, for stereo" \
+        "Two C270-like cameras 80 mm apart, the rig of chess_c270; the disc (82 mm; 40 mm at 15 cm
+and 60 mm at 20 cm, where a larger one would not fit both views) on the centre line and, where it
+fits, at two places off it, 60 % of the way to the edge of the overlap of the two views." ""
+    # shellcheck disable=SC2086
+    stereo_set stereo_mixed 9300 0.435 0.326 $mixed $knocked
+    stereo_readme stereo_mixed "the disc at 15-200 cm before two different cameras, for stereo" \
+        "The rig of chess_mixed: usb5mp left, c270 right, knocked about a degree on their mounts.
+Otherwise as stereo_c270 (the narrower usb5mp leaves less room off the centre line)." "$mixed $knocked"
+}
+
+# The robot paper's Table I case: a 1000 x 100 mm ruby red board (RAL 3003) at 2-6 m, facing
+# the identical-camera rig, ten captures per distance (sensor noise only, as from a tripod).
+board_distances="200 300 400 500 600"
+
+make_board() {
+    local name=board seed=9400 z i stem
+    local options="--no-target --background-mm 12000"
+    begin "$name" "left,right,actual_cm,seed,width_cm,height_cm"
+    for z in $board_distances; do
+        for ((i = 1; i <= 10; i++)); do
+            stem=$(printf '%scm_%02d' "$z" "$i")
+            # shellcheck disable=SC2086
+            "$render" --left "$data/$name/${stem}_left.jpg" --right "$data/$name/${stem}_right.jpg" \
+                --object "rect:x=0,y=0,z=$((z * 10)),w=1000,h=100" --seed "$seed" $options
+            echo "${stem}_left.jpg,${stem}_right.jpg,$z,$seed,100,10" >>"$data/$name/manifest.csv"
+            seed=$((seed + 1))
+        done
+    done
+    cat >"$data/$name/README.md" <<EOF
+# board: the robot paper's 1000 x 100 mm ruby red board at 2-6 m (its Table I)
+
+Two C270-like cameras 80 mm apart (the rig of chess_c270), the board centred on the rig's
+axis and facing it at 2, 3, 4, 5 and 6 m, ten captures per distance that differ only in the
+sensor's noise; a wall 12 m away. \`width_cm\` and \`height_cm\` in manifest.csv are the board's.
+
+Made by \`tests/tools/make_datasets.sh board\` with the stereo scene renderer
+(\`tests/tools/render_stereo/\`, built as \`build/tests/tools/render_stereo/render_stereo_scene\`).
+Each row of \`manifest.csv\` is one run, with ACTUAL_CM and SEED from the row (Z_MM = 10 ACTUAL_CM):
+
+    render_stereo_scene --left LEFT --right RIGHT --object rect:x=0,y=0,z=Z_MM,w=1000,h=100 --seed SEED $options
+
+The first row, exactly:
+
+    render_stereo_scene --left 200cm_01_left.jpg --right 200cm_01_right.jpg --object rect:x=0,y=0,z=2000,w=1000,h=100 --seed 9400 $options
+
+Measure it, in the paper's layout: \`rangefinder measure --dataset tests/data/board --profile tests/data/profiles/c270.toml --size-table\`.
+EOF
+}
+
 make_negatives() {
     # One pair per case; `expect` is the status word the pipeline must answer with.
     local name=negatives seed=8000
@@ -232,11 +436,13 @@ make_negatives() {
 }
 
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(sample exp1 exp2 exp3 exp4 exp5 negatives calib)
+[ ${#names[@]} -gt 0 ] || names=(sample exp1 exp2 exp3 exp4 exp5 negatives calib chess stereo board)
 for n in "${names[@]}"; do
     case $n in
-    sample | exp1 | exp2 | exp3 | exp4 | exp5 | negatives | calib) "make_$n" ;;
+    sample | exp1 | exp2 | exp3 | exp4 | exp5 | negatives | calib | chess | stereo | board) "make_$n" ;;
     calib_mixed) make_calib ;;
+    chess_c270 | chess_mixed) make_chess ;;
+    stereo_c270 | stereo_mixed) make_stereo ;;
     *)
         echo "make_datasets: unknown dataset '$n'" >&2
         exit 2

@@ -205,7 +205,9 @@ int main(int argc, char** argv) {
     auto* sceneGroup = app.add_option_group("Scene");
     sceneGroup->add_option("--object", opt.objects,
                            "Another flat object: disc:x=,y=,z=,d=,colour= or "
-                           "rect:x=,y=,z=,w=,h=,yaw=,pitch=,roll=,colour= (mm, deg)");
+                           "rect:x=,y=,z=,w=,h=,yaw=,pitch=,roll=,colour= or "
+                           "chess:cols=,rows=,square=,margin=,x=,y=,z=,yaw=,pitch=,roll= "
+                           "(mm, deg; cols x rows inner corners)");
     sceneGroup->add_option("--light", opt.light, "Light level (1 = daylight office; 0.4 = dim)")
         ->capture_default_str();
     sceneGroup

@@ -31,6 +31,24 @@ std::optional<Surface> Rectangle::at(double u, double v) const {
     return Surface{0, albedo_};
 }
 
+Chessboard::Chessboard(int cols, int rows, double squareMm, double marginMm, Rgb dark, Rgb light)
+    : cols_(cols), rows_(rows), square_(squareMm), margin_(marginMm), dark_(dark), light_(light) {}
+
+std::optional<Surface> Chessboard::at(double u, double v) const {
+    const double halfW = 0.5 * square_ * (cols_ + 1), halfH = 0.5 * square_ * (rows_ + 1);
+    if (std::abs(u) > halfW + margin_ || std::abs(v) > halfH + margin_)
+        return std::nullopt;
+    if (std::abs(u) >= halfW || std::abs(v) >= halfH)
+        return Surface{0, light_}; // the margin
+    const int i = std::min(cols_, static_cast<int>(std::floor((u + halfW) / square_)));
+    const int j = std::min(rows_, static_cast<int>(std::floor((v + halfH) / square_)));
+    return Surface{1 + j * (cols_ + 1) + i, (i + j) % 2 == 0 ? dark_ : light_};
+}
+
+cv::Vec2d Chessboard::innerCorner(int c, int r) const {
+    return {(c + 1 - 0.5 * (cols_ + 1)) * square_, (r + 1 - 0.5 * (rows_ + 1)) * square_};
+}
+
 double Lighting::irradiance(const Vec3& point, const Vec3& normal) const {
     const double falloff = 1 + (gradientPerM[0] * point[0] + gradientPerM[1] * point[1]) / 1000.0;
     return level * std::max(0.0, falloff) * std::abs(normal[2]);
@@ -83,26 +101,34 @@ tl::expected<SceneObject, std::string> parseObject(std::string_view spec) {
             rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
         }
     }
-    std::map<std::string, double> numbers{{"x", 0},   {"y", 0},     {"z", 350},
-                                          {"yaw", 0}, {"pitch", 0}, {"roll", 0},
-                                          {"d", 82},  {"w", 80},    {"h", 80}};
-    std::string colour = "ruby";
+    std::map<std::string, double> numbers{
+        {"x", 0},  {"y", 0},  {"z", 350},  {"yaw", 0},  {"pitch", 0},   {"roll", 0},   {"d", 82},
+        {"w", 80}, {"h", 80}, {"cols", 9}, {"rows", 6}, {"square", 25}, {"margin", 20}};
+    std::string colour = "ruby", dark = "black", light = "white";
     for (const auto& [key, text] : keys) {
-        if (key == "colour" || key == "color") {
-            colour = text;
+        if (key == "colour" || key == "color" || key == "dark" || key == "light") {
+            (key == "dark" ? dark : key == "light" ? light : colour) = text;
             continue;
         }
         if (!numbers.contains(key))
-            return fail("unknown key '" + key + "' (x y z yaw pitch roll d w h colour)");
+            return fail("unknown key '" + key +
+                        "' (x y z yaw pitch roll d w h colour; chess: cols rows square margin "
+                        "dark light)");
         const auto v = parseNumber(text);
         if (!v)
             return fail(key + "='" + text + "' is not a number");
         numbers[key] = *v;
     }
-    const auto srgb = srgbColour(colour);
-    if (!srgb)
-        return fail("unknown colour '" + colour + "' (ruby paper orange black white or R/G/B)");
-    const Rgb albedo = linearFromSrgb(*srgb);
+    std::optional<Rgb> albedos[3];
+    const std::string* names[3] = {&colour, &dark, &light};
+    for (int i = 0; i < 3; ++i) {
+        const auto srgb = srgbColour(*names[i]);
+        if (!srgb)
+            return fail("unknown colour '" + *names[i] +
+                        "' (ruby paper orange black white or R/G/B)");
+        albedos[i] = linearFromSrgb(*srgb);
+    }
+    const Rgb albedo = *albedos[0];
     SceneObject object;
     object.label = kind;
     object.pose.position = {numbers["x"], numbers["y"], numbers["z"]};
@@ -117,8 +143,18 @@ tl::expected<SceneObject, std::string> parseObject(std::string_view spec) {
         if (numbers["w"] <= 0 || numbers["h"] <= 0)
             return fail("w and h must be positive");
         object.shape = std::make_shared<Rectangle>(numbers["w"], numbers["h"], albedo);
+    } else if (kind == "chess") {
+        const double cols = numbers["cols"], rows = numbers["rows"];
+        if (cols < 2 || rows < 2 || cols > 50 || rows > 50 || cols != std::floor(cols) ||
+            rows != std::floor(rows))
+            return fail("cols and rows must be whole numbers of inner corners, 2..50");
+        if (numbers["square"] <= 0 || numbers["margin"] < 0)
+            return fail("square must be positive and margin not negative");
+        object.shape = std::make_shared<Chessboard>(static_cast<int>(cols), static_cast<int>(rows),
+                                                    numbers["square"], numbers["margin"],
+                                                    *albedos[1], *albedos[2]);
     } else {
-        return fail("unknown kind '" + kind + "' (disc, rect)");
+        return fail("unknown kind '" + kind + "' (disc, rect, chess)");
     }
     return object;
 }

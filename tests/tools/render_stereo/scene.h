@@ -64,6 +64,25 @@ private:
     Rgb albedo_;
 };
 
+// A printed calibration chessboard: (cols + 1) x (rows + 1) squares of `squareMm` with
+// cols x rows inner corners (OpenCV's pattern size), the top-left square dark, on a light
+// sheet with a margin of `marginMm` around the squares. Each square is its own region, so the
+// renderer supersamples every square edge. Local (0, 0) is the centre of the squares.
+class Chessboard final : public Shape {
+public:
+    Chessboard(int cols, int rows, double squareMm, double marginMm, Rgb dark, Rgb light);
+    std::optional<Surface> at(double u, double v) const override;
+
+    // Local plane coordinates (mm) of inner corner (c, r), c < cols, r < rows, in OpenCV's
+    // order: row by row from the top-left.
+    cv::Vec2d innerCorner(int c, int r) const;
+
+private:
+    int cols_, rows_;
+    double square_, margin_;
+    Rgb dark_, light_;
+};
+
 // An unbounded plane of one colour (the paper behind everything).
 class Fill final : public Shape {
 public:
@@ -114,8 +133,9 @@ Rgb linearFromSrgb(const cv::Vec3d& srgb255);
 // A background sheet of paper facing the rig at depth zMm.
 SceneObject paperBackground(double zMm, Rgb albedo);
 
-// One object from a spec "kind:key=value,...": kinds disc (d) and rect (w, h); keys x y z
-// (mm, rig frame), yaw pitch roll (deg), colour. An error message when the spec is bad.
+// One object from a spec "kind:key=value,...": kinds disc (d), rect (w, h) and chess (cols,
+// rows: inner corners; square, margin: mm; dark and light colours); keys x y z (mm, rig
+// frame), yaw pitch roll (deg), colour. An error message when the spec is bad.
 tl::expected<SceneObject, std::string> parseObject(std::string_view spec);
 
 } // namespace rangefinder::render
