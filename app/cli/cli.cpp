@@ -27,6 +27,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addReportCommand(app, action);
     addCalibrateCommand(app, action);
     addCalibrateStereoCommand(app, action);
+    addRecordCommand(app, action);
 
     try {
         app.parse(argc, argv);
