@@ -9,6 +9,7 @@
 
 #include "app/appliance/appliance.h"
 #include "app/config/config.h"
+#include "app/config/profile.h"
 #include "app/daemon/camera_worker.h"
 #include "app/daemon/devices.h"
 #include "app/daemon/event_loop.h"
@@ -152,7 +153,12 @@ int runDaemon(const DaemonOptions& options) {
     ServiceManager service;
     Observer observer(service, journal);
 
-    const std::unique_ptr<ranging::DistanceModel> model = makeModel(cfg);
+    // The thesis' cubic, or the calibration profile the settings name ([ranging] profile).
+    auto model = config::makeModel(cfg);
+    if (!model) {
+        logger->critical("{}", model.error());
+        return kBadConfig;
+    }
     auto stereo = makeStereo(cfg);
     if (!stereo) {
         logger->critical("cameras: {}", stereo.error());
@@ -161,7 +167,7 @@ int runDaemon(const DaemonOptions& options) {
     WorkerSettings workerSettings;
     workerSettings.vision = cfg.vision;
     workerSettings.keepFrames = cfg.appliance.record;
-    CameraWorker worker(std::move(*stereo), *model, workerSettings);
+    CameraWorker worker(std::move(*stereo), **model, workerSettings);
 
     std::unique_ptr<drivers::CharDisplay> display = makeDisplay(cfg);
     std::optional<LcdScreen> lcd;
@@ -184,7 +190,7 @@ int runDaemon(const DaemonOptions& options) {
         return 1;
     }
 
-    appliance::Appliance app(cfg.appliance, *model,
+    appliance::Appliance app(cfg.appliance, **model,
                              appliance::Ports{steadyNow, worker,
                                               lcd ? static_cast<appliance::Screen&>(*lcd)
                                                   : static_cast<appliance::Screen&>(noScreen),

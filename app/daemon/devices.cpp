@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include "app/history/history.h"
-#include "app/ranging/area_cubic_model.h"
 #include "drivers/camera/libcamera_camera.h"
 #include "drivers/camera/replay_camera.h"
 #include "drivers/camera/v4l2_camera.h"
@@ -138,11 +137,6 @@ std::unique_ptr<drivers::CharDisplay> makeDisplay(const config::Config& config) 
     h.pins.backlightActiveLow = l.backlightActiveLow;
     h.keepOpen = l.keepOpen;
     return std::make_unique<drivers::Hd44780Lcd>(h);
-}
-
-std::unique_ptr<ranging::DistanceModel> makeModel(const config::Config& config) {
-    return std::make_unique<ranging::AreaCubicModel>(ranging::Cubic{config.ranging.cubic},
-                                                     config.ranging.span);
 }
 
 std::filesystem::path historyPath(const config::Config& config) {

@@ -1,5 +1,5 @@
-// The devices the settings ask for: the camera pair, the trigger sources, the display and
-// the distance model. Shared by the daemon and `rangefinder record`.
+// The devices the settings ask for: the camera pair, the trigger sources, and the display.
+// Shared by the daemon and `rangefinder record`.
 #pragma once
 
 #include <filesystem>
@@ -27,9 +27,6 @@ std::vector<std::unique_ptr<drivers::Button>> makeButtons(const config::Config& 
 
 // The HD44780 on I2C, the terminal stand-in, or nothing.
 std::unique_ptr<drivers::CharDisplay> makeDisplay(const config::Config& config);
-
-// The distance model of the settings: the area cubic and its span.
-std::unique_ptr<ranging::DistanceModel> makeModel(const config::Config& config);
 
 // Where the history and recordings go: the setting, else $STATE_DIRECTORY, else
 // /var/lib/rangefinder.

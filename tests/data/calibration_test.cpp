@@ -1,0 +1,159 @@
+// Accuracy gates of issue 7 on frames the calibration never saw: calibrate, calibrate-stereo,
+// stereo ranging to 200 cm and the board's width at 2-6 m.
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "app/cli/output.h"
+#include "app/config/profile.h"
+#include "tests/data/data_support.h"
+#include "tests/unit/support/temp_dir.h"
+
+namespace rangefinder::datatest {
+namespace {
+
+// The profiles, made once per test binary with the CLI exactly as a user would.
+class Profiles {
+public:
+    static const Profiles& get() {
+        static const Profiles p;
+        return p;
+    }
+    std::filesystem::path c270, mixed;
+
+private:
+    Profiles() : c270(dir_ / "c270.toml"), mixed(dir_ / "mixed.toml") {
+        for (const auto& [calib, chess, out] : {std::tuple{"calib", "chess_c270", &c270},
+                                                std::tuple{"calib_mixed", "chess_mixed", &mixed}}) {
+            const auto area = runCli({"calibrate", "--dataset", dataDir(calib).string(), "--out",
+                                      out->string(), "--no-plot"});
+            EXPECT_EQ(area.code, 0) << area.err;
+            std::cout << area.out;
+            const auto stereo =
+                runCli({"calibrate-stereo", "--dataset", dataDir(chess).string(), "--board", "9x6",
+                        "--square-mm", "25", "--out", out->string()});
+            EXPECT_EQ(stereo.code, 0) << stereo.err;
+            std::cout << stereo.out;
+        }
+    }
+    test::TempDir dir_;
+};
+
+config::Profile profile(const std::filesystem::path& path) {
+    auto p = config::readProfile(path);
+    EXPECT_TRUE(p) << (p ? "" : p.error());
+    return p ? *p : config::Profile{};
+}
+
+struct Errors {
+    double tableMaxPct = 0; // of the mean pair per distance, as the thesis computes it
+    double pairMaxPct = 0;  // of every single pair
+    std::size_t pairs = 0, measured = 0;
+};
+
+// Every pair of `dataset` measured with the profile's `methods`; only the distances in
+// [fromCm, toCm] count.
+Errors errorsOf(const std::string& dataset, const std::filesystem::path& profilePath,
+                ranging::Methods methods, double fromCm = 0, double toCm = 1e9) {
+    const config::Profile p = profile(profilePath);
+    auto model = ranging::makeCalibratedModel(p.area, p.stereo, ranging::AreaFit::Pinhole, methods);
+    EXPECT_TRUE(model) << (model ? "" : model.error());
+    if (!model)
+        return {};
+    auto measured = cli::measureDataset(dataDir(dataset), **model);
+    EXPECT_TRUE(measured) << (measured ? "" : measured.error());
+    if (!measured)
+        return {};
+    Errors e;
+    std::vector<cli::Row> rows;
+    for (const cli::Row& r : measured->rows) {
+        if (!r.actualCm || *r.actualCm < fromCm || *r.actualCm > toCm)
+            continue;
+        rows.push_back(r);
+        ++e.pairs;
+        if (r.pair.distanceCm) {
+            ++e.measured;
+            e.pairMaxPct = std::max(
+                e.pairMaxPct, std::abs(ranging::errorPercent(*r.pair.distanceCm, *r.actualCm)));
+        }
+    }
+    const auto table = cli::tableRows(rows, **model);
+    e.tableMaxPct = cli::tableError(table).maxPct;
+    std::cout << dataset << " " << fromCm << "-" << toCm << " cm: max |error| " << e.tableMaxPct
+              << " % (mean pair per distance), worst single pair " << e.pairMaxPct << " %, "
+              << e.measured << "/" << e.pairs << " pairs measured\n";
+    return e;
+}
+
+TEST(Exp2AfterCalibrate, IsWithinHalfAPercentOverTwentyFiveToFiftyCentimetres) {
+    const Errors e = errorsOf("exp2", Profiles::get().c270, ranging::Methods::Area);
+    EXPECT_EQ(e.measured, e.pairs);
+    EXPECT_EQ(e.pairs, 66u);
+    EXPECT_LE(e.tableMaxPct, 0.5);
+    EXPECT_LE(e.pairMaxPct, 0.5);
+}
+
+TEST(Exp3AfterCalibrate, IsWithinOnePercentWithTwoDifferentCameras) {
+    const Errors e = errorsOf("exp3", Profiles::get().mixed, ranging::Methods::Area);
+    EXPECT_EQ(e.measured, e.pairs);
+    EXPECT_EQ(e.pairs, 66u);
+    EXPECT_LE(e.tableMaxPct, 1.0);
+    EXPECT_LE(e.pairMaxPct, 1.0);
+}
+
+TEST(Exp5AfterCalibrate, IsWithinOnePercentWithTwoDifferentKnockedCameras) {
+    const Errors e = errorsOf("exp5", Profiles::get().mixed, ranging::Methods::Area);
+    EXPECT_EQ(e.measured, e.pairs);
+    EXPECT_EQ(e.pairs, 24u);
+    EXPECT_LE(e.tableMaxPct, 1.0);
+    EXPECT_LE(e.pairMaxPct, 1.0);
+}
+
+// The renderer's rigs: cameras 80 mm apart; c270 fx = fy = 562 px, usb5mp 735 px.
+void expectRecovered(const std::filesystem::path& path, double leftFx, double rightFx) {
+    const config::Profile p = profile(path);
+    ASSERT_TRUE(p.stereo);
+    const ranging::StereoCalibration& s = *p.stereo;
+    std::cout << path.filename() << ": baseline " << s.baselineMm() << " mm, fx " << s.left.fx()
+              << " / " << s.right.fx() << ", fy " << s.left.fy() << " / " << s.right.fy()
+              << " px, stereo RMS " << s.rmsStereoPx << " px\n";
+    EXPECT_NEAR(s.baselineMm(), 80.0, 0.005 * 80);
+    EXPECT_NEAR(s.left.fx(), leftFx, 0.01 * leftFx);
+    EXPECT_NEAR(s.left.fy(), leftFx, 0.01 * leftFx);
+    EXPECT_NEAR(s.right.fx(), rightFx, 0.01 * rightFx);
+    EXPECT_NEAR(s.right.fy(), rightFx, 0.01 * rightFx);
+    EXPECT_LT(s.rmsStereoPx, 0.2);
+}
+
+TEST(CalibrateStereoOnIdenticalCameras, RecoversTheBaselineAndFocalLengths) {
+    expectRecovered(Profiles::get().c270, 562, 562);
+}
+
+TEST(CalibrateStereoOnDifferentCameras, RecoversTheBaselineAndFocalLengths) {
+    expectRecovered(Profiles::get().mixed, 735, 562);
+}
+
+void expectStereoAccuracy(const std::string& dataset, const std::filesystem::path& profilePath) {
+    const Errors near = errorsOf(dataset, profilePath, ranging::Methods::Stereo, 15, 100);
+    EXPECT_EQ(near.measured, near.pairs);
+    EXPECT_GT(near.pairs, 20u);
+    EXPECT_LE(near.pairMaxPct, 1.0);
+    const Errors all = errorsOf(dataset, profilePath, ranging::Methods::Stereo, 15, 200);
+    EXPECT_EQ(all.measured, all.pairs);
+    EXPECT_GT(all.pairs, near.pairs);
+    EXPECT_LE(all.pairMaxPct, 2.0);
+}
+
+TEST(StereoOnIdenticalCameras, IsWithinOnePercentTo100AndTwoPercentTo200Centimetres) {
+    expectStereoAccuracy("stereo_c270", Profiles::get().c270);
+}
+
+TEST(StereoOnDifferentCameras, IsWithinOnePercentTo100AndTwoPercentTo200Centimetres) {
+    expectStereoAccuracy("stereo_mixed", Profiles::get().mixed);
+}
+
+} // namespace
+} // namespace rangefinder::datatest
