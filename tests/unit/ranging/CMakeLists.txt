@@ -1,5 +1,5 @@
-# Unit tests of app/ranging: the cubic solver, the thesis' tables, statistics, readings.
+# Unit tests of app/ranging: the cubic solver, the thesis' tables, statistics, readings, area fits, fusion.
 rangefinder_add_gtest(ranging_test
     SOURCES polynomial_test.cpp area_cubic_model_test.cpp statistics_test.cpp reading_test.cpp
-            status_test.cpp
+            status_test.cpp area_fit_test.cpp fused_model_test.cpp
     LIBS rangefinder_ranging)

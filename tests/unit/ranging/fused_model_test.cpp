@@ -1,0 +1,123 @@
+// Unit tests of the fusion of distance methods by their variances, and of span flags.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "app/ranging/area_pinhole_model.h"
+#include "app/ranging/fused_model.h"
+
+namespace rangefinder::ranging {
+namespace {
+
+// A method that answers a fixed distance with a fixed sigma.
+class Fixed final : public DistanceModel {
+public:
+    Fixed(std::string name, double cm, double sigmaCm, Span span)
+        : name_(std::move(name)), cm_(cm), sigma_(sigmaCm), span_(span) {}
+    std::string_view name() const override { return name_; }
+    Span span() const override { return span_; }
+    Estimate estimate(const vision::Blob&, const vision::Blob&) const override {
+        return Estimate::single(name_, cm_, sigma_ / cm_, span_);
+    }
+
+private:
+    std::string name_;
+    double cm_, sigma_;
+    Span span_;
+};
+
+FusedModel fuse(Fixed a, Fixed b) {
+    std::vector<FusionPart> parts;
+    parts.push_back({std::make_unique<Fixed>(std::move(a)), false});
+    parts.push_back({std::make_unique<Fixed>(std::move(b)), false});
+    return FusedModel(std::move(parts));
+}
+
+vision::Blob disc() {
+    vision::Blob b;
+    b.area = 1000;
+    b.round = true;
+    return b;
+}
+
+TEST(AFusedModel, WeighsAgreeingMethodsByTheInverseOfTheirVariances) {
+    const FusedModel m = fuse(Fixed("a", 100, 1, {10, 200}), Fixed("b", 101, 2, {10, 200}));
+    const Estimate e = m.estimate(disc(), disc());
+    ASSERT_TRUE(e.distanceCm);
+    // weights 1 and 1/4: (100 + 101 / 4) / 1.25
+    EXPECT_NEAR(*e.distanceCm, 100.2, 1e-9);
+    EXPECT_NEAR(e.uncertaintyCm, 1 / std::sqrt(1.25), 1e-9);
+    EXPECT_EQ(e.method, "a+b");
+    EXPECT_TRUE(e.inSpan);
+    EXPECT_EQ(e.methods.size(), 2u);
+}
+
+TEST(AFusedModel, WidensTheUncertaintyWhenTheMethodsDisagree) {
+    const FusedModel m = fuse(Fixed("a", 100, 1, {10, 200}), Fixed("b", 110, 1, {10, 200}));
+    const Estimate e = m.estimate(disc(), disc());
+    ASSERT_TRUE(e.distanceCm);
+    EXPECT_NEAR(*e.distanceCm, 105, 1e-9);
+    // chi2 = 50 over one degree of freedom: sigma 1/sqrt(2) times sqrt(50) = 5.
+    EXPECT_NEAR(e.uncertaintyCm, 5, 1e-9);
+}
+
+TEST(AFusedModel, UsesOnlyTheMethodsInsideTheirSpansWhenAnyIs) {
+    const FusedModel m = fuse(Fixed("area", 100, 0.1, {25, 50}), Fixed("stereo", 99, 1, {10, 900}));
+    const Estimate e = m.estimate(disc(), disc());
+    ASSERT_TRUE(e.distanceCm);
+    EXPECT_NEAR(*e.distanceCm, 99, 1e-9);
+    EXPECT_EQ(e.method, "stereo");
+    EXPECT_TRUE(e.inSpan);
+    ASSERT_EQ(e.methods.size(), 2u);
+    EXPECT_FALSE(e.methods[0].inSpan);
+}
+
+TEST(AFusedModel, FlagsAnAnswerNoMethodWasCalibratedFor) {
+    const FusedModel m = fuse(Fixed("a", 300, 1, {25, 50}), Fixed("b", 302, 1, {25, 60}));
+    const Estimate e = m.estimate(disc(), disc());
+    ASSERT_TRUE(e.distanceCm);
+    EXPECT_NEAR(*e.distanceCm, 301, 1e-9);
+    EXPECT_FALSE(e.inSpan);
+    EXPECT_EQ(m.span().minCm, 25);
+    EXPECT_EQ(m.span().maxCm, 60);
+}
+
+TEST(AFusedModel, AsksAnAreaModelOnlyAboutADisc) {
+    std::vector<FusionPart> parts;
+    parts.push_back({std::make_unique<Fixed>("area", 100, 1, Span{10, 200}), true});
+    const FusedModel m(std::move(parts));
+    vision::Blob square = disc();
+    square.round = false;
+    EXPECT_FALSE(m.estimate(square, square).distanceCm);
+    EXPECT_TRUE(m.estimate(disc(), disc()).distanceCm);
+}
+
+TEST(TheCalibratedModel, TurnsEachCameraIntoADistanceBeforeAveraging) {
+    AreaCalibration cal;
+    cal.imageSize = {640, 480};
+    cal.span = {25, 50};
+    cal.pinholeLeft.fit = {2971, 4.5};
+    cal.pinholeRight.fit = {2222, 3};
+    cal.pinholeLeft.residuals.rmsPct = cal.pinholeRight.residuals.rmsPct = 0.1;
+    auto model = makeCalibratedModel(cal, std::nullopt);
+    ASSERT_TRUE(model) << model.error();
+    vision::Blob l = disc(), r = disc();
+    l.area = cal.pinholeLeft.fit.areaAt(30);
+    r.area = cal.pinholeRight.fit.areaAt(30);
+    const Estimate e = (*model)->estimate(l, r);
+    ASSERT_TRUE(e.distanceCm);
+    EXPECT_NEAR(*e.distanceCm, 30, 1e-6);
+    EXPECT_EQ(e.method, "pinhole_left+pinhole_right");
+    EXPECT_TRUE((*model)->frameSizeError({1280, 720}));
+    EXPECT_FALSE((*model)->frameSizeError({640, 480}));
+}
+
+TEST(TheCalibratedModel, SaysWhatTheProfileLacks) {
+    const auto model =
+        makeCalibratedModel(std::nullopt, std::nullopt, AreaFit::Pinhole, Methods::Stereo);
+    ASSERT_FALSE(model);
+    EXPECT_NE(model.error().find("no stereo calibration"), std::string::npos);
+}
+
+} // namespace
+} // namespace rangefinder::ranging
