@@ -11,8 +11,8 @@
 namespace rangefinder::ranging {
 namespace {
 
-// A polygon's centre's own scatter is not estimated: this is what its straight sides, fitted
-// to a few dozen sub-pixel edge points each, give on the rendered frames.
+// The hull's centre's own scatter is not estimated: this is about what a few hundred
+// sub-pixel edge points give on the rendered frames.
 constexpr double kPolygonCentreSigmaPx = 0.05;
 
 } // namespace
@@ -37,7 +37,10 @@ std::optional<CentreView> centreView(const vision::Blob& blob, const CameraIntri
         // Each point's radial scatter, spread over the fit.
         view.sigmaPx = circle->rmsResidual * std::sqrt(2.0 / static_cast<double>(points.size()));
     } else {
-        const std::vector<cv::Point2d> polygon = outlinePolygon(points, edgeNormals(blob));
+        // The area centroid of the edge points' convex hull, not of the paper's polygon: a
+        // corner the merge leaves cut off in one view (a fifth vertex on a thin board) moves
+        // the polygon's centroid by up to a pixel, 15 % of the distance at 5 m.
+        const std::vector<cv::Point2d> polygon = convexHull(points);
         if (polygon.size() < 3)
             return std::nullopt;
         view.centre = polygonCentroid(polygon);

@@ -22,7 +22,7 @@ struct CentreView {
 // of its plane's vanishing line with respect to a conic fitted to the edge (a disc seen at a
 // slant images to an ellipse whose centre is not its centre's image: 0.3 % of the distance
 // at 25 cm for a camera turned 1.2 degrees), and another shape's is the centroid of its
-// polygon (outline.h). Without an edge, the eroded blob's centroid.
+// sub-pixel edge's convex hull (outline.h). Without an edge, the eroded blob's centroid.
 std::optional<CentreView> centreView(const vision::Blob& blob, const CameraIntrinsics& camera,
                                      const cv::Vec3d& normal = {0, 0, 1});
 

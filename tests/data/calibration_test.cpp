@@ -155,5 +155,31 @@ TEST(StereoOnDifferentCameras, IsWithinOnePercentTo100AndTwoPercentTo200Centimet
     expectStereoAccuracy("stereo_mixed", Profiles::get().mixed);
 }
 
+// The robot paper's Table I case. The thesis' three erosions take a 9 px tall board at 6 m
+// away entirely (and so measure nothing there); one leaves it, and is what this test uses.
+TEST(TheBoardAtTwoToSixMetres, MeasuresItsWidthWithinOnePointFivePercent) {
+    const config::Profile p = profile(Profiles::get().c270);
+    auto model = ranging::makeCalibratedModel(p.area, p.stereo, ranging::AreaFit::Pinhole,
+                                              ranging::Methods::Stereo);
+    ASSERT_TRUE(model) << model.error();
+    vision::VisionSettings vision;
+    vision.targetShape = vision::TargetShape::Any;
+    vision.erodeIterations = 1;
+    auto measured = cli::measureDataset(dataDir("board"), **model, vision);
+    ASSERT_TRUE(measured) << measured.error();
+    cli::writeSizeTable(std::cout, measured->rows);
+    const auto rows = cli::sizeRows(measured->rows);
+    ASSERT_EQ(rows.size(), 5u);
+    for (const cli::SizeRow& r : rows) {
+        SCOPED_TRACE(r.actualCm.value_or(0));
+        EXPECT_EQ(r.widthMm.n, 10u);
+        ASSERT_TRUE(r.errorPct);
+        EXPECT_LE(std::abs(*r.errorPct), 1.5);
+        // The repeats agree: s / sqrt(n) well under the gate.
+        EXPECT_LT(r.widthMm.standardError, 5.0);
+        EXPECT_NEAR(r.heightMm.mean, 100, 5);
+    }
+}
+
 } // namespace
 } // namespace rangefinder::datatest

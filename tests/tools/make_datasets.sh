@@ -386,7 +386,11 @@ The first row, exactly:
 
     render_stereo_scene --left 200cm_01_left.jpg --right 200cm_01_right.jpg --object rect:x=0,y=0,z=2000,w=1000,h=100 --seed 9400 $options
 
-Measure it, in the paper's layout: \`rangefinder measure --dataset tests/data/board --profile tests/data/profiles/c270.toml --size-table\`.
+Measure it, in the paper's layout, with a profile of this rig (\`rangefinder calibrate-stereo
+--dataset tests/data/chess_c270 --board 9x6 --square-mm 25 --out c270.toml\`) and one erosion
+instead of the thesis' three, which take the 9 px tall board at 6 m away entirely
+(a settings file with \`[vision]\` \`erode_iterations = 1\`):
+\`rangefinder measure --dataset tests/data/board --profile c270.toml --config e1.toml --size-table\`.
 EOF
 }
 
