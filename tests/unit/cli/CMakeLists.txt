@@ -16,3 +16,5 @@ rangefinder_add_gtest(list_cameras_command_test SOURCES list_cameras_command_tes
     LIBS rangefinder_cli nlohmann_json::nlohmann_json)
 rangefinder_add_gtest(record_command_test SOURCES record_command_test.cpp
     LIBS rangefinder_cli rangefinder_test_support nlohmann_json::nlohmann_json)
+rangefinder_add_gtest(calibrate_command_test SOURCES calibrate_command_test.cpp
+    LIBS rangefinder_cli rangefinder_test_support opencv_imgcodecs nlohmann_json::nlohmann_json)

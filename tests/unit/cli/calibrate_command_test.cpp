@@ -1,0 +1,134 @@
+// Tests of `rangefinder calibrate` and `calibrate-stereo` on synthetic frames: the profile they
+// write, `measure --profile` with it, and the sets they refuse with the reason.
+#include <filesystem>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/config/profile.h"
+#include "tests/unit/cli/run_cli.h"
+#include "tests/unit/support/synth.h"
+#include "tests/unit/support/temp_dir.h"
+
+namespace rangefinder::cli {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A pinhole camera's disc: radius F / d pixels (F = 2300 px*cm), centred in the frame.
+void writeDiscPair(const test::TempDir& dir, const std::string& stem, double distanceCm) {
+    cv::Mat frame = test::paper();
+    test::drawDisc(frame, {320, 240}, 2300 / distanceCm, test::kRuby);
+    cv::imwrite((dir / (stem + "_l.png")).string(), frame);
+    cv::imwrite((dir / (stem + "_r.png")).string(), frame);
+}
+
+// Pairs at `distances`, each with a manifest row.
+std::string discDataset(const test::TempDir& dir, std::initializer_list<double> distances) {
+    std::string manifest = "left,right,actual_cm\n";
+    for (const double d : distances) {
+        const std::string stem = "d" + std::to_string(int(d * 10));
+        writeDiscPair(dir, stem, d);
+        manifest += stem + "_l.png," + stem + "_r.png," + std::to_string(d) + "\n";
+    }
+    dir.write("manifest.csv", manifest);
+    return dir.path().string();
+}
+
+TEST(Calibrate, WritesAProfileWhoseModelMeasuresThePairsItWasFittedOn) {
+    const test::TempDir data, out;
+    const std::string dataset = discDataset(data, {26, 30, 34, 38, 42, 46});
+    const auto profile = (out / "p.toml").string();
+    const Outcome r =
+        rangefinder({"calibrate", "--dataset", dataset, "--out", profile, "--no-plot"});
+    ASSERT_EQ(r.code, kMeasured) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("pinhole_left"));
+    EXPECT_THAT(r.out, HasSubstr("cubic_centre"));
+    EXPECT_THAT(r.out, HasSubstr("span 26.00-46.00 cm"));
+    const auto read = config::readProfile(profile);
+    ASSERT_TRUE(read) << read.error();
+    ASSERT_TRUE(read->area);
+    EXPECT_FALSE(read->stereo);
+
+    const Outcome m = rangefinder({"measure", "--left", (data / "d340_l.png").string(), "--right",
+                                   (data / "d340_r.png").string(), "--profile", profile, "--json"});
+    ASSERT_EQ(m.code, kMeasured) << m.err;
+    const auto j = nlohmann::json::parse(m.out);
+    EXPECT_EQ(j["status"], "ok");
+    EXPECT_NEAR(j["distance_cm"].get<double>(), 34, 0.2);
+    EXPECT_EQ(j["method"], "pinhole_left+pinhole_right");
+    EXPECT_GT(j["uncertainty_cm"].get<double>(), 0);
+    EXPECT_EQ(j["methods"].size(), 2u);
+}
+
+TEST(Calibrate, FlagsAReadingOutsideTheCalibratedSpan) {
+    const test::TempDir data, out;
+    const std::string dataset = discDataset(data, {30, 34, 38, 42});
+    const auto profile = (out / "p.toml").string();
+    ASSERT_EQ(rangefinder({"calibrate", "--dataset", dataset, "--out", profile, "--no-plot"}).code,
+              kMeasured);
+    writeDiscPair(data, "far", 60);
+    const Outcome m = rangefinder({"measure", "--left", (data / "far_l.png").string(), "--right",
+                                   (data / "far_r.png").string(), "--profile", profile, "--json"});
+    EXPECT_EQ(m.code, kNotOk) << m.err;
+    const auto j = nlohmann::json::parse(m.out);
+    EXPECT_EQ(j["status"], "out_of_range");
+    EXPECT_NEAR(j["distance_cm"].get<double>(), 60, 1.5);
+    EXPECT_EQ(j["methods"][0]["in_span"], false);
+}
+
+TEST(Calibrate, RefusesFewerThanFourDistances) {
+    const test::TempDir data, out;
+    const std::string dataset = discDataset(data, {30, 34, 38});
+    const Outcome r = rangefinder(
+        {"calibrate", "--dataset", dataset, "--out", (out / "p.toml").string(), "--no-plot"});
+    EXPECT_EQ(r.code, kBadInput);
+    EXPECT_THAT(r.err, HasSubstr("four or more distances"));
+    EXPECT_FALSE(std::filesystem::exists(out / "p.toml"));
+}
+
+TEST(Calibrate, NamesTheLineOfAPairWithoutADistance) {
+    const test::TempDir data, out;
+    discDataset(data, {30, 34, 38, 42});
+    data.write("manifest.csv", "left,right,actual_cm\nd300_l.png,d300_r.png,30\n"
+                               "d340_l.png,d340_r.png,\n");
+    const Outcome r = rangefinder({"calibrate", "--dataset", data.path().string(), "--out",
+                                   (out / "p.toml").string(), "--no-plot"});
+    EXPECT_EQ(r.code, kBadInput);
+    EXPECT_THAT(r.err, HasSubstr("manifest.csv:3: no actual_cm"));
+}
+
+TEST(CalibrateStereo, RefusesFramesWithoutAChessboard) {
+    const test::TempDir data, out;
+    discDataset(data, {30, 34, 38, 42});
+    const Outcome r = rangefinder({"calibrate-stereo", "--dataset", data.path().string(), "--board",
+                                   "9x6", "--square-mm", "25", "--out", (out / "p.toml").string()});
+    EXPECT_EQ(r.code, kBadInput);
+    EXPECT_THAT(r.out, HasSubstr("found in both frames of 0 of 4 pairs"));
+    EXPECT_THAT(r.err, HasSubstr("calibrating needs 8 or more"));
+}
+
+TEST(CalibrateStereo, RefusesABoardSizeItCannotRead) {
+    const test::TempDir data, out;
+    discDataset(data, {30, 34, 38, 42});
+    const Outcome r =
+        rangefinder({"calibrate-stereo", "--dataset", data.path().string(), "--board", "9by6",
+                     "--square-mm", "25", "--out", (out / "p.toml").string()});
+    EXPECT_EQ(r.code, kBadInput);
+    EXPECT_THAT(r.err, HasSubstr("9by6"));
+}
+
+TEST(MeasureWithAProfile, NamesAMissingProfile) {
+    const test::TempDir data;
+    writeDiscPair(data, "a", 30);
+    const Outcome r =
+        rangefinder({"measure", "--left", (data / "a_l.png").string(), "--right",
+                     (data / "a_r.png").string(), "--profile", (data / "none.toml").string()});
+    EXPECT_EQ(r.code, kBadInput);
+    EXPECT_THAT(r.err, HasSubstr("none.toml"));
+}
+
+} // namespace
+} // namespace rangefinder::cli
