@@ -11,8 +11,10 @@
 namespace rangefinder::datatest {
 namespace {
 
-const std::vector<std::string> kDatasets{"sample", "exp1",      "exp2",  "exp3",       "exp4",
-                                         "exp5",   "negatives", "calib", "calib_mixed"};
+const std::vector<std::string> kDatasets{"sample",       "exp1",       "exp2",        "exp3",
+                                         "exp4",         "exp5",       "negatives",   "calib",
+                                         "calib_mixed",  "chess_c270", "chess_mixed", "stereo_c270",
+                                         "stereo_mixed", "board"};
 
 std::string slurp(const std::filesystem::path& p) {
     std::ifstream in(p);
