@@ -22,10 +22,11 @@ public:
         static const Profiles p;
         return p;
     }
+    test::TempDir dir; // first: the paths below are in it
     std::filesystem::path c270, mixed;
 
 private:
-    Profiles() : c270(dir_ / "c270.toml"), mixed(dir_ / "mixed.toml") {
+    Profiles() : c270(dir / "c270.toml"), mixed(dir / "mixed.toml") {
         for (const auto& [calib, chess, out] : {std::tuple{"calib", "chess_c270", &c270},
                                                 std::tuple{"calib_mixed", "chess_mixed", &mixed}}) {
             const auto area = runCli({"calibrate", "--dataset", dataDir(calib).string(), "--out",
@@ -39,7 +40,6 @@ private:
             std::cout << stereo.out;
         }
     }
-    test::TempDir dir_;
 };
 
 config::Profile profile(const std::filesystem::path& path) {
