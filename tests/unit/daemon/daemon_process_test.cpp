@@ -151,6 +151,14 @@ TEST(TheDaemon, WithABadSettingsFileExits78NamingItsLine) {
     EXPECT_THAT(d.err(), HasSubstr(cfg.string() + ":2: cameras.fps: expected a number"));
 }
 
+TEST(TheDaemon, WithACalibrationProfileItCannotReadExits78NamingIt) {
+    test::TempDir dir;
+    const auto cfg = dir.write("rf.toml", "[ranging]\nprofile = \"missing.toml\"\n");
+    Daemon d({"--config", cfg.string()}, {}, dir.path());
+    EXPECT_EQ(d.wait(20s), 78);
+    EXPECT_THAT(d.err(), HasSubstr("ranging.profile: " + (dir / "missing.toml").string()));
+}
+
 TEST(TheDaemon, TellsSystemdItIsReadyStoresAPressAndStopsCleanly) {
     test::TempDir dir;
     const auto cfg = dir.write("rf.toml", replaySettings(dir));
