@@ -18,15 +18,6 @@
 namespace rangefinder::config {
 namespace {
 
-std::string formatNumber(double v) {
-    char buf[64];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    std::string s(buf, end);
-    if (s.find_first_of(".eEn") == std::string::npos)
-        s += ".0";
-    return s;
-}
-
 std::size_t editDistance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> row(b.size() + 1);
     for (std::size_t j = 0; j <= b.size(); ++j)
@@ -330,6 +321,15 @@ tl::expected<Config, std::string> parse(std::string_view text, const std::string
     config.source = source;
     config.text = std::string(text);
     return config;
+}
+
+std::string formatNumber(double v) {
+    char buf[64];
+    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    std::string s(buf, end);
+    if (s.find_first_of(".eEn") == std::string::npos)
+        s += ".0";
+    return s;
 }
 
 tl::expected<std::string, std::string> readText(const std::filesystem::path& path) {

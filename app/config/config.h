@@ -111,6 +111,9 @@ tl::expected<Config, std::string> parse(std::string_view text, const std::string
 // A whole file's bytes; the error names the file and says why (strerror).
 tl::expected<std::string, std::string> readText(const std::filesystem::path& path);
 
+// The shortest TOML number that reads back as exactly `v` (settings and profiles write it).
+std::string formatNumber(double v);
+
 // Reads and parses a file; a missing or unreadable file is an error naming it.
 tl::expected<Config, std::string> load(const std::filesystem::path& path);
 

@@ -18,20 +18,10 @@
 namespace rangefinder::config {
 namespace {
 
-// The shortest text that reads back as exactly `v`.
-std::string number(double v) {
-    char buf[64];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    std::string s(buf, end);
-    if (s.find_first_of(".eEn") == std::string::npos)
-        s += ".0";
-    return s;
-}
-
 std::string array(std::initializer_list<double> values) {
     std::string s = "[";
     for (const double v : values)
-        s += (s.size() > 1 ? ", " : "") + number(v);
+        s += (s.size() > 1 ? ", " : "") + formatNumber(v);
     return s + "]";
 }
 
@@ -73,7 +63,7 @@ public:
         }
         if (*v < lo || *v > hi)
             fail(*node, join(path, key),
-                 number(*v) + " is outside " + number(lo) + ".." + number(hi));
+                 formatNumber(*v) + " is outside " + formatNumber(lo) + ".." + formatNumber(hi));
         return *v;
     }
 
@@ -254,7 +244,7 @@ std::optional<ranging::StereoCalibration> readStereo(Reader& r, const toml::tabl
             r.fail(*s->get("rotation"), "stereo.rotation", "not a rotation matrix");
         else if (!(std::abs(cal.baselineMm() - baseline) <= 1e-6 * baseline))
             r.fail(*s->get("baseline_mm"), "stereo.baseline_mm",
-                   "is not the length of translation_mm (" + number(cal.baselineMm()) + ")");
+                   "is not the length of translation_mm (" + formatNumber(cal.baselineMm()) + ")");
     }
     if (const toml::table* c = r.table(*s, "stereo", "left"))
         readCamera(r, *c, "stereo.left", cal.left);
@@ -265,8 +255,9 @@ std::optional<ranging::StereoCalibration> readStereo(Reader& r, const toml::tabl
 }
 
 void writeResiduals(std::ostream& out, const ranging::FitResiduals& f) {
-    out << "n = " << f.n << "\nrms_cm = " << number(f.rmsCm) << "\nrms_pct = " << number(f.rmsPct)
-        << "\nmax_pct = " << number(f.maxPct) << "\n";
+    out << "n = " << f.n << "\nrms_cm = " << formatNumber(f.rmsCm)
+        << "\nrms_pct = " << formatNumber(f.rmsPct) << "\nmax_pct = " << formatNumber(f.maxPct)
+        << "\n";
 }
 
 void writeCamera(std::ostream& out, const std::string& name, const ranging::CameraIntrinsics& c) {
@@ -280,7 +271,7 @@ void writeCamera(std::ostream& out, const std::string& name, const ranging::Came
         << "\n"
         << "# one standard deviation of fx, fy, cx, cy\n"
         << "sigma_px = " << array({c.sigma[0], c.sigma[1], c.sigma[2], c.sigma[3]}) << "\n"
-        << "rms_px = " << number(c.rmsPx) << "\n";
+        << "rms_px = " << formatNumber(c.rmsPx) << "\n";
 }
 
 template <typename Part>
@@ -372,8 +363,8 @@ std::string profileText(const Profile& p) {
                                       std::pair{"pinhole_right", &a->pinholeRight}}) {
             out << "\n# area = pi * (focal_px_cm / d - edge_loss_px)^2; residuals of d over the "
                    "calibration pairs\n[area."
-                << name << "]\nfocal_px_cm = " << number(f->fit.focalPxCm)
-                << "\nedge_loss_px = " << number(f->fit.edgeLossPx) << "\n";
+                << name << "]\nfocal_px_cm = " << formatNumber(f->fit.focalPxCm)
+                << "\nedge_loss_px = " << formatNumber(f->fit.edgeLossPx) << "\n";
             writeResiduals(out, f->residuals);
         }
         for (const auto& [name, f] :
@@ -392,12 +383,12 @@ std::string profileText(const Profile& p) {
                "# rotation * X + translation_mm in the right camera's frame.\n[stereo]\n"
             << "dataset = " << quoted(s->dataset) << "\n"
             << "board = [" << s->pattern.width << ", " << s->pattern.height << "]\n"
-            << "square_mm = " << number(s->squareMm) << "\n"
+            << "square_mm = " << formatNumber(s->squareMm) << "\n"
             << "image_size = [" << s->imageSize.width << ", " << s->imageSize.height << "]\n"
             << "views = " << s->views << "\n"
-            << "rms_stereo_px = " << number(s->rmsStereoPx) << "\n"
-            << "max_tilt_deg = " << number(s->maxTiltDeg) << "\n"
-            << "baseline_mm = " << number(s->baselineMm()) << "\n"
+            << "rms_stereo_px = " << formatNumber(s->rmsStereoPx) << "\n"
+            << "max_tilt_deg = " << formatNumber(s->maxTiltDeg) << "\n"
+            << "baseline_mm = " << formatNumber(s->baselineMm()) << "\n"
             << "# trusted from 10 cm to where 0.1 px of disparity is 2 % of the distance\n"
             << "span_cm = " << array({s->span.minCm, s->span.maxCm}) << "\n"
             << "rotation = "
