@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # rangefinder: the top-level build of the stereo rangefinder appliance, its tools and its tests.
 cmake_minimum_required(VERSION 3.25)
 project(rangefinder VERSION 0.1.0 DESCRIPTION "Handheld stereo rangefinder" LANGUAGES CXX)

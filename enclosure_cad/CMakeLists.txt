@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Enclosure checks (ctest label cad): every part renders to one closed STL, the design asserts hold and fire, the BOM is current.
 find_program(OPENSCAD_EXECUTABLE openscad)
 find_program(ADMESH_EXECUTABLE admesh)

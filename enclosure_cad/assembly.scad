@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // assembly.scad: the whole handheld with its bought parts in place; explode > 0 pulls the parts apart.
 include <parameters.scad>
 use <body_bottom.scad>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // body_bottom.scad: the lower body shell: floor, Pi standoffs, tripod nut, grip mount, cable channel; prints floor-down.
 include <parameters.scad>
 use <lib.scad>

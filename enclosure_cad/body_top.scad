@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // body_top.scad: the upper body shell: roof, vents over the SoC, camera bar screws, shell screw inserts; prints roof-down.
 include <parameters.scad>
 use <lib.scad>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // bom.scad: the bill of materials, echoed from the parameters; bom.sh turns the rows into the README's table.
 include <parameters.scad>
 use <body_bottom.scad>

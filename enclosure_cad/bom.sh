@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # bom.sh: the bill of materials and the wiring table, generated from bom.scad's echo rows (the parameters) as Markdown.
 #
 #   bom.sh            print the Markdown

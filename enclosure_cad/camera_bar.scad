@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // camera_bar.scad: the bar holding both cameras parallel at the baseline, with the level-check vial slot; prints front-down.
 include <parameters.scad>
 use <lib.scad>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // camera_clamp.scad: the plate behind the camera bar that presses both cameras onto its front plate; prints flat.
 include <parameters.scad>
 use <lib.scad>

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # check.sh: the enclosure checks: renders parts to STL (any assert or warning fails), admesh must find one closed part, sizes must match.
 #
 #   check.sh [--out DIR] [PART...]   render and check the parts (default: all of them)

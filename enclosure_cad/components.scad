@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // components.scad: simple models of the bought parts (Pi, LCD, cameras, bank, switch, vial) for the assembly pictures.
 include <parameters.scad>
 use <lib.scad>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // grip.scad: the pistol grip: power bank pocket, trigger housing with the switch, inserts for body and door; prints top-down.
 include <parameters.scad>
 use <lib.scad>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // grip_door.scad: the door at the end of the grip that closes the power bank pocket; prints outside face down.
 include <parameters.scad>
 use <lib.scad>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // lcd_bezel.scad: the back plate the 16x2 LCD is screwed to; the shells hold it in a groove; prints face-down.
 include <parameters.scad>
 use <lib.scad>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // lib.scad: geometry helpers the parts share (boxes, rounded boxes, holes that print without supports).
 
 // a box between two corners lo and hi

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // parameters.scad: every dimension of the handheld body named once, the layout derived from them, and the design asserts.
 //
 // Units are mm and degrees. Assembly frame: X to the user's right (the user looks at the LCD

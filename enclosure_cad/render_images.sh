@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # render_images.sh: the README's PNGs (assembly, exploded view, each part as it sits on the bed) with OpenSCAD under Xvfb.
 #
 #   render_images.sh [--stl DIR]   DIR holds the parts' STLs from check.sh (rendered there first if missing)

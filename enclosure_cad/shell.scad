@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // shell.scad: features both body shells share (the shell between two heights, bezel rib, wall openings).
 include <parameters.scad>
 use <lib.scad>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // trigger.scad: the trigger that presses the switch in the grip (tactile: plunger and blade; panel: a cap); prints on its side.
 include <parameters.scad>
 use <lib.scad>

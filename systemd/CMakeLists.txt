@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The service: unit, sysusers, tmpfiles, udev rules and the polkit rule for power-off,
 # installed with GNUInstallDirs, and checked by systemd's own tools (ctest label `unit`).
 # Relative to the prefix: configure the device build with -DCMAKE_INSTALL_PREFIX=/usr so they

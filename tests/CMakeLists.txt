@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The test tree: unit tests (mirroring the sources), recorded-frame data tests, tools, the
 # kernel rig and benchmarks. Every folder below with a CMakeLists.txt is added.
 find_package(GTest 1.12 REQUIRED)
@@ -24,6 +25,9 @@ endfunction()
 add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_format.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(format PROPERTIES LABELS lint)
+add_test(NAME spdx COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_spdx.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(spdx PROPERTIES LABELS lint)
 
 file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT test_lists)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The test command (README, .ci/run): installs what is missing, builds, runs every ctest
 # label (lint, unit, data, system, bench), then the unit tests again under ASan and UBSan.
 set -euo pipefail

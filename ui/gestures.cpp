@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Press-duration gestures from button edges.
 #include "ui/gestures.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a press of the trigger means: short, long (>= 1 s) or very long (>= 5 s).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bitmaps of the custom LCD glyphs.
 #include "ui/glyphs.h"
 

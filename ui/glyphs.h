@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The custom LCD glyphs (HD44780 CGRAM, 5x8) the screens use, with terminal fallbacks.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The text of every screen, laid out for the display's width and height.
 #include "ui/screens.h"
 

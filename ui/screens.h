@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the LCD shows: splash, ready, progress, result and messages, for 16x2 and 20x4.
 #pragma once
 

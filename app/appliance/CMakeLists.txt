@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The appliance: the measuring state machine over camera samples, button edges and timers.
 add_library(rangefinder_appliance appliance.cpp)
 target_compile_definitions(rangefinder_appliance PRIVATE RANGEFINDER_VERSION="${PROJECT_VERSION}")

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The appliance state machine.
 #include "app/appliance/appliance.h"
 

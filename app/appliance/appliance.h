@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The measuring state machine: starting -> ready -> measuring -> result -> ready, with
 // continuous mode, sleep, camera loss and power-off, driven by edges, samples and ticks.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the appliance drives and reports to: interfaces the daemon implements, tests fake.
 #pragma once
 

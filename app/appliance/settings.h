@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The appliance's settings: how many pairs a reading takes, timings, units, layout.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The `rangefinder` command: a thin main over a library of subcommands (tested in-process).
 add_library(rangefinder_cli cli.cpp output.cpp gnuplot.cpp solve_command.cpp measure_command.cpp
             config_command.cpp press_command.cpp list_cameras_command.cpp history_command.cpp

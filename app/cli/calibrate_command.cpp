@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rangefinder calibrate --dataset DIR --out PROFILE.toml`: the area models fitted to pairs at
 // known distances, printed as a table, written to a profile and drawn.
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rangefinder calibrate-stereo --dataset DIR --board 9x6 --square-mm S --out PROFILE.toml`:
 // both cameras and the rig from chessboard pairs, printed and written to a profile.
 #include <charconv>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Builds the CLI11 parser of `rangefinder`, runs the chosen subcommand, maps errors to codes.
 #include "app/cli/cli.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Entry point of the `rangefinder` command line, usable in-process by tests.
 #pragma once
 

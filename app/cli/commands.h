@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The subcommands of `rangefinder`, each registering its options and its action.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rangefinder config`: print the documented example settings, or check a settings file.
 #include <memory>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Running gnuplot on a temporary script with posix_spawn, its errors turned into sentences.
 #include "app/cli/gnuplot.h"
 

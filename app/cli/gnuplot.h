@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Drawing a figure with gnuplot from a generated script (report and calibrate share it).
 #pragma once
 

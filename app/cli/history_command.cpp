@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rangefinder history`: the stored readings, newest first, as a table, JSON Lines or CSV.
 #include <charconv>
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rangefinder list-cameras [--json]`: V4L2 capture devices with stable names, driver and formats.
 #include "app/cli/list_cameras_command.h"
 

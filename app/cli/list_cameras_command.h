@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rangefinder list-cameras`: the cameras of this machine and the names to configure them by.
 #pragma once
 

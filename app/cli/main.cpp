@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The `rangefinder` program: hands argv and the standard streams to the command library.
 #include <iostream>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rangefinder measure`: one stereo pair of images, or every pair of a dataset folder.
 #include <filesystem>
 #include <map>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Measuring the pairs of a recorded-frame dataset with the vision pipeline and a model.
 #include "app/cli/measure_dataset.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Loading stereo pairs and measuring every pair of a dataset folder (measure and report).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // JSON, text and table output of readings.
 #include "app/cli/output.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How readings are written: JSON objects of the contract, text lines, the thesis' table.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rangefinder press [--long]`: presses the trigger of a running daemon through its control socket.
 #include <memory>
 

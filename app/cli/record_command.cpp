@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rangefinder record`: captures stereo pairs from the configured cameras into a dataset
 // (manifest.csv + PNGs), e.g. at a measured distance for calibration.
 #include <chrono>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rangefinder report --dataset DIR --plot FILE.png`: a dataset's accuracy as a gnuplot figure.
 #include <algorithm>
 #include <cerrno>

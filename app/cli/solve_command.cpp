@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rangefinder solve --area A`: the distance the model gives for one virtual-camera area.
 #include <charconv>
 #include <cmath>

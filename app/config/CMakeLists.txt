@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Settings: /etc/rangefinder/rangefinder.toml (toml++) -> one Config, with file:line errors;
 # calibration profiles and the distance model they describe.
 find_package(tomlplusplus REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Loading the TOML settings against the schema, and writing the documented example.
 #include "app/config/config.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every setting of rangefinder in one struct, read from a TOML file with file:line errors.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading and writing calibration profiles (toml++), and choosing the distance model.
 #include "app/config/profile.h"
 

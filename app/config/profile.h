@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Calibration profiles: the TOML file `rangefinder calibrate` and `calibrate-stereo` write and
 // the device reads, and the model the settings ask for.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one description of every setting: key, field, range and meaning.
 #include "app/config/schema.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The settings schema: every config key bound to its field, with type, range and meaning.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # rangefinderd: the daemon (a library of its parts, tested; a thin main) under systemd.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)

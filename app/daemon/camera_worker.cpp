@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The capture thread and its hand-over to the event loop through an eventfd.
 #include "app/daemon/camera_worker.h"
 

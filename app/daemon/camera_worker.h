@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The capture thread: both cameras stream through a StereoSource, every pair goes through the
 // vision stage at once, and the results reach the event loop as appliance samples.
 #pragma once

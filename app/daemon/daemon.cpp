@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The daemon's wiring and its event loop.
 #include "app/daemon/daemon.h"
 

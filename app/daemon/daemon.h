@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rangefinderd: the settings, devices, capture thread, appliance and systemd glue in one
 // event loop.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Settings -> driver objects.
 #include "app/daemon/devices.h"
 

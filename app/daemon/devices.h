@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The devices the settings ask for: the camera pair, the trigger sources, and the display.
 // Shared by the daemon and `rangefinder record`.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // sd-event sources behind std::function callbacks.
 #include "app/daemon/event_loop.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small RAII wrapper over sd-event: descriptors, one-shot timers and signals as callbacks.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Completed readings -> history rows, through the backlog.
 #include "app/daemon/history_store.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The appliance's Store on the SQLite history: each reading becomes a HistoryRecord, a reading
 // that cannot be saved waits in the backlog and is saved first next time.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LCD updates with logged, retried errors.
 #include "app/daemon/lcd_screen.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The appliance's Screen on a CharDisplay: errors go to the log (rate-limited) and a failed
 // update is retried, so an I2C glitch or an unplugged LCD never stops the daemon.
 #pragma once

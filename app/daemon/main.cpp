@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rangefinderd: parses its few options and runs the daemon.
 #include <iostream>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Readings' frames -> dataset folders.
 #include "app/daemon/recorder.h"
 

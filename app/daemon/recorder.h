@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Saves the frame pairs of a reading as a dataset (DESIGN.md format) in the recordings folder,
 // so real devices grow real test data.
 #pragma once

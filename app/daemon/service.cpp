@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // sd_notify, structured journal entries and logind power-off.
 #include "app/daemon/service.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The daemon's side of systemd: sd_notify (READY, STATUS, WATCHDOG, STOPPING), the journal
 // entry of each reading, and power-off through logind.
 #pragma once

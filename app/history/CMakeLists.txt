@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # History: the durable SQLite store of every reading (WAL, synchronous=FULL), no other app deps.
 find_package(SQLite3 3.40 REQUIRED)
 find_package(PkgConfig REQUIRED)

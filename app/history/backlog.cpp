@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The bounded retry queue in front of the history store.
 #include "app/history/backlog.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Readings the store could not save yet (disk full, I/O error), kept in memory to retry.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SQLite history store: connection setup, schema migrations, append and queries.
 #include "app/history/history.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The durable measurement history: one SQLite row per reading, committed before append returns.
 #pragma once
 

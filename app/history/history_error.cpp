@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Names of the history error kinds and the mapping from SQLite result codes to them.
 #include "app/history/history_error.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The errors of the history store: a kind the daemon can act on and a message naming the file.
 #pragma once
 

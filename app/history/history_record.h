@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One stored reading as the history keeps it: plain values, no vision or ranging types.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SHA-256 through nettle (Debian's libnettle, already on every system with GnuTLS).
 #include "app/history/sha256.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SHA-256 of a text as lowercase hex, the key under which a config text is stored once.
 #pragma once
 

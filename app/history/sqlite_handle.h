@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Owning handles for SQLite's C objects: a connection and a prepared statement.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ISO 8601 formatting and the parser of --since times, on std::chrono's civil calendar.
 #include "app/history/timestamp.h"
 

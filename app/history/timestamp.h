@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Times of the history as text: ISO 8601 UTC with milliseconds, and the --since forms.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Category loggers (spdlog) for every part of rangefinder, to stderr or the systemd journal.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)

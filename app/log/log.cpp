@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Category loggers over spdlog: one shared sink, per-category levels, stderr or journald.
 #include "app/log/log.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Category loggers ("Camera", "Button", "Lcd", "Ranging", ...) shared by every part of rangefinder.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Ranging: blob measurements -> distance (models behind an interface: the thesis' cubic, fitted
 # area models, stereo triangulation, their fusion), calibration fits, object size, statistics.
 add_library(rangefinder_ranging status.cpp polynomial.cpp model.cpp area_cubic_model.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Distance from a blob area through the (thesis or calibrated) cubic.
 #include "app/ranging/area_cubic_model.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The thesis' model: a blob area (the virtual centre camera's, or one camera's), solved on a
 // calibrated cubic.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Linear least squares for the area models and their residuals in distance.
 #include "app/ranging/area_fit.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fitting the area models to pairs at known distances: the thesis' cubic by least squares
 // (its Fig. 3.16) and the pinhole model, per camera and for the virtual centre camera.
 #pragma once

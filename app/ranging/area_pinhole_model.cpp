@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Distance from one camera's blob area through the pinhole model pi (F / d - e)^2.
 #include "app/ranging/area_pinhole_model.h"
 

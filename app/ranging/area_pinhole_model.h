@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A physical model of one camera's blob area: a pinhole camera and a disc, less the erosion.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Which blob area an area model reads: the thesis' virtual centre camera or one camera alone.
 #pragma once
 

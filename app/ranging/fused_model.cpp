@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Inverse-variance fusion of distance methods, and the models of a calibration profile.
 #include "app/ranging/fused_model.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Several distance methods combined by their variances, and the models a calibration profile
 // describes.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one-method estimate shared by the single-method models.
 #include "app/ranging/model.h"
 

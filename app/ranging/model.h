@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The interface every distance model implements: one stereo pair's blobs -> a distance, its
 // uncertainty and the methods that made it.
 #pragma once

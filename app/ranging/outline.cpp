@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Circle fit, the robot paper's polygon steps, vertex refinement and the object's size.
 #include "app/ranging/outline.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A target's outline in the plane of the target: the robot paper's polygon (convex hull,
 // near-corner merge, alignment) and a disc's circle, and from them the object's size.
 #pragma once

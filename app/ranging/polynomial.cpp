@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Safeguarded Newton root finding on the monotonic pieces of a cubic.
 #include "app/ranging/polynomial.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Real roots of polynomials up to degree three, found by bracketing on monotonic pieces.
 #pragma once
 

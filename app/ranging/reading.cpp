@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pair readings from two detections, and their combination over repeats.
 #include "app/ranging/reading.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One stereo pair -> a pair reading; repeated pairs -> one reading with its spread.
 #pragma once
 

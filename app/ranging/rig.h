@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stereo rig's geometry as the software assumes it by default (the body's camera bar
 // in enclosure_cad/parameters.scad must agree: a test checks it).
 #pragma once

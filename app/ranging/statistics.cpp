@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Mean, sample standard deviation, standard error and the thesis' error percentage.
 #include "app/ranging/statistics.h"
 

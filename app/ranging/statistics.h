@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Measurement statistics of repeated readings (robot paper eq. 2-4, thesis eq. 3.3).
 #pragma once
 

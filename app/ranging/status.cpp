@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Status words and their mapping from the vision stage.
 #include "app/ranging/status.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The status word of a reading: the contract's vocabulary shared by the CLI, LCD and history.
 #pragma once
 

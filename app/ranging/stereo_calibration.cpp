@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Per-camera and stereo calibration from chessboard corners, with the checks that make a
 // calibration set good enough.
 #include "app/ranging/stereo_calibration.h"

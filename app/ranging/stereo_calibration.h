@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A calibrated stereo rig: each camera's intrinsics and the pose of the right camera in the
 // left one's frame, from chessboard views (cv::calibrateCamera, cv::stereoCalibrate).
 #pragma once

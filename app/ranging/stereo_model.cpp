@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Triangulating the target's centre from both undistorted views.
 #include "app/ranging/stereo_model.h"
 

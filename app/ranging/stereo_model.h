@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // True stereo ranging: the target's centre in both cameras, undistorted and triangulated.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // cv::findChessboardCorners then cv::cornerSubPix, with the window chosen from the pattern.
 #include "app/vision/chessboard.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Finding a calibration chessboard's inner corners in a frame, to a fraction of a pixel.
 #pragma once
 

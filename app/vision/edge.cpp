@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Halfway crossings of the linear-light brightness around the target, to a fraction of a pixel.
 #include "app/vision/edge.h"
 

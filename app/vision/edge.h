@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The sub-pixel edge of the target before erosion, for stereo centroids and object size.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // HSV conversion, two-band red threshold and erosion, each writing into a caller's buffer.
 #include "app/vision/red_mask.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The colour stages of the pipeline: camera frame -> HSV -> binary red mask -> eroded mask.
 #pragma once
 

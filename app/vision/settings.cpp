@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Consistency checks of the vision settings, naming the config key that is wrong.
 #include "app/vision/settings.h"
 

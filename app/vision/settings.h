@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every threshold of the vision pipeline, with the thesis' values as defaults.
 #pragma once
 

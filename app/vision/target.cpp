@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Connected components of the red mask, their roundness and border contact, and the choice
 // of the target among them.
 #include "app/vision/target.h"

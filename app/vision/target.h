@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The shape stage: the connected red components of a mask -> the measured target blob.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Camera drivers: FrameSource implementations (V4L2, libcamera, replay), stereo pairing, datasets.
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)

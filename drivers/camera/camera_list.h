@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The V4L2 capture devices of this machine: stable names, driver, card, bus, formats and sizes.
 #pragma once
 

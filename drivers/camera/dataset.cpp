@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Manifest parsing and strict image loading for recorded-frame datasets.
 #include "drivers/camera/dataset.h"
 

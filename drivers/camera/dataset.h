@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The recorded-frame dataset format (DESIGN.md): a folder with manifest.csv and its images.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Resolving camera names through /dev symlinks and sysfs, and finding a node's stable names.
 #include "drivers/camera/device_path.h"
 

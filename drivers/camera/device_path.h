@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Camera names: a /dev/videoN node, a /dev/v4l/by-id|by-path link, or a USB port ("usb:1-1.2").
 #pragma once
 

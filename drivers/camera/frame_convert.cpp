@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // YUYV to BGR with OpenCV (the BT.601 conversion V4L2 cameras use).
 #include "drivers/camera/frame_convert.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Turning a Frame into the BGR image the vision code measures.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Timestamp pairing of stereo frames, with the tolerance from the measured frame period.
 #include "drivers/camera/frame_pairer.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FramePairer: matches left and right frames by timestamp into stereo pairs (no threads, no I/O).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FrameSource: what the appliance asks of a camera (V4L2, libcamera or a replayed dataset).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LibcameraCamera: requests on a libcamera camera, copied into Frames; API common to 0.0.3 and
 // later.
 #include "drivers/camera/libcamera_camera.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The libcamera backend for CSI camera modules, behind FrameSource (built when libcamera is found).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The libcamera entry points of a build without libcamera: they say so.
 #include "drivers/camera/libcamera_camera.h"
 

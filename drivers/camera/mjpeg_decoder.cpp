@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TurboJPEG decoding of camera MJPEG buffers, strict about truncation and corrupt data.
 #include "drivers/camera/mjpeg_decoder.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // MJPEG frame decoding to BGR with libjpeg-turbo's TurboJPEG API; any warning means corrupt.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The retry timing of lost cameras.
 #include "drivers/camera/reopener.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reopener: the "a lost source reopens itself" part of the FrameSource contract, for the backends.
 #pragma once
 

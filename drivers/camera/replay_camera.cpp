@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Playing a dataset column as a FrameSource: preloaded images, paced or not, looping.
 #include "drivers/camera/replay_camera.h"
 

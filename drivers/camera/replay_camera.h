@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ReplayCamera: one column of a recorded dataset played as a camera, looping, at a frame rate.
 #pragma once
 

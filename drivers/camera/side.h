@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Which camera of the stereo pair: the left or the right one (as seen from behind the device).
 #pragma once
 

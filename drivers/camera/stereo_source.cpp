@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Two capture threads feeding a FramePairer; pairs, losses and timeouts handed to the caller.
 #include "drivers/camera/stereo_source.h"
 

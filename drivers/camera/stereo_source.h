@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // StereoSource: the left and right cameras streaming continuously, handed out as timed pairs.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // V4L2 capture: open by stable name, negotiate, mmap-stream, dequeue, decode, recover from unplug.
 #include "drivers/camera/v4l2_camera.h"
 

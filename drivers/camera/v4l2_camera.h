@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // V4l2Camera: a USB (UVC) or virtual (vivid) camera through V4L2 mmap streaming, behind
 // FrameSource.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Control enumeration (QUERY_EXT_CTRL / QUERYCTRL / QUERYMENU) and S_EXT_CTRLS / S_CTRL.
 #include "drivers/camera/v4l2_controls.h"
 

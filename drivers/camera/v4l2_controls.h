@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // V4L2 controls by name (as v4l2-ctl spells them): enumeration and setting through the Sys seam.
 #pragma once
 

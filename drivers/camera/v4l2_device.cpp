@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The V4L2 ioctl helpers: error messages, fourcc names and the format enumerations.
 #include "drivers/camera/v4l2_device.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Typed helpers for the V4L2 ioctls over the Sys seam, shared by V4l2Camera and the lister.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Trigger buttons: the GPIO line through libgpiod 1.6, and keyboard and control-socket stand-ins.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GPIOD REQUIRED IMPORTED_TARGET libgpiodcxx)

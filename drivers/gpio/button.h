@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Button: the trigger as debounced press and release edges with their times.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Client side of the control socket: connect, send the request, wait for "ok".
 #include "drivers/gpio/control_socket.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The control socket protocol shared by `rangefinder press` (client) and SocketButton (daemon).
 #pragma once
 

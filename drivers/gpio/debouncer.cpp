@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Debouncer: accepts a level once it held for the window, dated by the first edge of its burst.
 #include "drivers/gpio/debouncer.h"
 

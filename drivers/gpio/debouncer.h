@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Debouncer: raw GPIO line edges (with the kernel's timestamps) -> clean press and release edges.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GpioButton: drains the line's edges through the Debouncer and keeps the settle timer armed.
 #include "drivers/gpio/gpio_button.h"
 

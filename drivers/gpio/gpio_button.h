@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GpioButton: the trigger on a GPIO line, debounced in software, behind the Button interface.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GpiodLine: finds the chip and line, requests both-edge events with bias and active-low, reads
 // them.
 #include "drivers/gpio/gpiod_line.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GpiodLine: one GPIO line requested through libgpiod 1.6 for both-edge events.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KeyboardButton: non-canonical terminal input, each configured key a synthetic press.
 #include "drivers/gpio/keyboard_button.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KeyboardButton: the desktop stand-in for the trigger, a key pressed in the terminal.
 #pragma once
 

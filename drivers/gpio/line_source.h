@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LineSource: where a GpioButton's raw edges come from (libgpiod, or a scripted line in tests).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Poller (epoll) and DeadlineTimer (timerfd) for the buttons' single event-loop descriptor.
 #include "drivers/gpio/poller.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Poller and DeadlineTimer: how a Button with several descriptors offers one fd to the event loop.
 #pragma once
 

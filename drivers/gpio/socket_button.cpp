@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SocketButton: binds the control socket with its mode, accepts clients, turns requests into edges.
 #include "drivers/gpio/socket_button.h"
 

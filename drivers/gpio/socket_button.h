@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SocketButton: presses sent by `rangefinder press` over the daemon's control socket.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SyntheticPress: dates a stand-in's press backwards from the moment it was reported.
 #include "drivers/gpio/synthetic_press.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SyntheticPress: the Pressed/Released pair a stand-in button (keyboard, socket) reports.
 #pragma once
 

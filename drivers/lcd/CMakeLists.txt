@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Character LCDs: the HD44780 behind a PCF8574 I2C backpack (i2c-dev) and a terminal stand-in.
 find_package(tl-expected REQUIRED)
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cells: UTF-8 text to HD44780 A00 ROM codes and back, for the driver and the stand-in.
 #include "drivers/lcd/cells.h"
 

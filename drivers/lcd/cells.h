@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cells: the HD44780 character codes (A00 ROM) a line of text puts in a row of the display.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CharDisplay: a character LCD (HD44780 16x2 or 20x4) or a stand-in that draws the same cells.
 #pragma once
 

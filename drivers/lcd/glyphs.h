@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Glyphs: the custom 5x8 CGRAM characters rangefinder shows (+-, camera, battery levels).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Hd44780Lcd: the 4-bit initialisation, nibble writes over SMBus, and the changed-cell update.
 #include "drivers/lcd/hd44780_lcd.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Hd44780Lcd: an HD44780 character LCD (16x2, 20x4) behind a PCF8574 I2C backpack, via i2c-dev.
 #pragma once
 

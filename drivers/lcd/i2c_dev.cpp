@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The i2c-dev ioctls the LCD driver makes: I2C_SLAVE, I2C_FUNCS and SMBus send-byte.
 #include "drivers/lcd/i2c_dev.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The i2c-dev requests of the LCD driver, named without kernel headers so test fakes can decode
 // them.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pcf8574Pins: which PCF8574 port bit drives which HD44780 pin on an I2C LCD backpack.
 #pragma once
 

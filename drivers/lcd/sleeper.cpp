@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The real Sleeper: std::this_thread::sleep_for, which resumes after a signal.
 #include "drivers/lcd/sleeper.h"
 

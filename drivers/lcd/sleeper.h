@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Sleeper: how the LCD driver waits out the controller's timings (real, or a recording fake).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TerminalDisplay: the LCD box in a terminal, redrawn in place with ANSI or printed as lines.
 #include "drivers/lcd/terminal_display.h"
 

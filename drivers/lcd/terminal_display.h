@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TerminalDisplay: the desktop stand-in that draws the LCD's cells as a box in a terminal.
 #pragma once
 

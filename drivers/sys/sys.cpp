@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The real system calls behind the Sys seam.
 #include "drivers/sys/sys.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The syscall seam of the drivers: open/close/ioctl/mmap/poll/read/write behind one interface.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A move-only file descriptor that closes itself through the syscall seam.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Benchmarks (Google Benchmark), label `bench`: the per-frame and per-reading costs that the
 # half-second press-to-reading target depends on. ctest runs them briefly and prints medians.
 find_package(benchmark REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Benchmarks of the ranging pipeline: one 640x480 frame through vision (BGR and YUYV), one
 // stereo pair to a distance, a ten-pair reading, and the cubic solve alone.
 #include <vector>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Tests on the recorded frames (ctest label data): each experiment's accuracy gate, the
 # negatives' status words, the datasets' bookkeeping, the renderer's reproducibility and the
 # accuracy table and plot, the calibration gates (issue 7). The frames themselves live in the folders next to this file.

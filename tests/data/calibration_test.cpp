@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Accuracy gates of issue 7 on frames the calibration never saw: calibrate, calibrate-stereo,
 // stereo ranging to 200 cm and the board's width at 2-6 m.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared helpers of the recorded-frame tests: dataset paths, the CLI in-process, measuring.
 #pragma once
 

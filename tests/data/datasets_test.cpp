@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The bookkeeping of tests/data: manifests, READMEs with their commands, size, disjoint sets.
 #include <fstream>
 #include <iterator>

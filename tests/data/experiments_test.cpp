@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Accuracy gates of the thesis' five experiments on our recorded frames, with the thesis' cubic.
 // The bounds are what the method achieves today plus a little room; later issues tighten them.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The negatives: frames the pipeline must refuse with the right status word, or measure anyway.
 #include <cmath>
 #include <set>

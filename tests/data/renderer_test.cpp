@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stereo scene renderer: reproducible to the byte, exact in its geometry, and the source
 // of the committed frames.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The accuracy report: the thesis' table from `measure --table` and the plot from `report`.
 #include <fstream>
 #include <sstream>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Durability: the kill -9 loop. `kill_loop` kills a history writer at random moments and checks
 # that every id it reported committed survives with integrity_check ok; reusable against the
 # daemon (`kill_loop --db DB -- rangefinderd ...` once it reports ids on $RANGEFINDER_COMMITTED_FD).

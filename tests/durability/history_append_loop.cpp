@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `history_append_loop`: a history writer for the kill loop; appends readings until it is killed.
 #include <cstdlib>
 #include <iostream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The kill loop: fork/exec the writer with a pipe on fd 3, SIGKILL it, verify the history.
 #include "tests/durability/kill_loop.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The kill -9 harness: kills a history writer at random moments and checks no committed row is
 // lost.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `kill_loop`: the kill -9 durability check from the command line, for any history writer.
 #include <chrono>
 #include <filesystem>

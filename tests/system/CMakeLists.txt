@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The kernel rig (ctest label `system`): its tools, and rig.sh booting the Debian kernel in
 # QEMU with vivid, gpio-sim and i2c-stub to run every scenario in scenarios/.
 find_package(tl-expected REQUIRED)

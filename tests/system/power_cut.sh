@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The power-cut test: rangefinderd soaking on an ext4 disk (a raw image, virtio-blk) in the
 # kernel rig's QEMU guest, QEMU killed with SIGKILL at a random moment after readings were
 # committed, then the next boot checks the disk: e2fsck, PRAGMA integrity_check, and every id

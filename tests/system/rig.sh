@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The kernel rig: boots the Debian kernel in QEMU with vivid, gpio-sim and i2c-stub, runs the
 # scenarios in tests/system/scenarios inside it and prints one PASS/FAIL line per scenario.
 #

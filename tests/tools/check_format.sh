@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fails if any C++ source in the project differs from what clang-format (.clang-format) makes
 # of it; with --fix, formats them in place instead.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs the build into a staging folder (DESTDIR) and checks that the unit's ExecStart and
 # --config name files that were installed, and that every service file is in place.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The README's main job: installs what the build needs, builds the two programs, measures the
 # bundled sample pair with `rangefinder`, then runs the appliance itself (`rangefinderd
 # --demo`) on replayed frames with the LCD drawn in the terminal. At a terminal, space or

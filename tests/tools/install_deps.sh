@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs the Debian packages listed in debian-packages.txt (apt-get; needs root): what the
 # build needs, and with --tests also what the tests need. Skips the network entirely when
 # every one of them is already installed.

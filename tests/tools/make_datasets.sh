@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Regenerates the recorded-frame datasets in tests/data/ with the stereo scene renderer.
 # Usage: tests/tools/make_datasets.sh [NAME...]   (default: all of them; BUILD_DIR=build)
 # Names: sample exp1 exp2 exp3 exp4 exp5 negatives calib calib_mixed chess (chess_c270 and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Per-frame cost of the camera capture path (Google Benchmark; ctest label bench).
 find_package(benchmark REQUIRED)
 add_executable(camera_bench camera_bench.cpp)

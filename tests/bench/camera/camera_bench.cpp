@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a frame costs in the capture path: the driver's copy or decode and the YUYV conversion.
 #include <benchmark/benchmark.h>
 #include <opencv2/imgcodecs.hpp>

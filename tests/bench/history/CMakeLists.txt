@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Benchmark of the history store: append latency with synchronous=FULL on the build disk.
 find_package(benchmark REQUIRED)
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Benchmark of History::append with synchronous=FULL on the disk under $RANGEFINDER_BENCH_DIR
 // (default: the working folder), with the per-append median and tail as counters.
 #include <algorithm>

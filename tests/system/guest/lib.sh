@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The kernel rig's guest helpers (bash, sourced by run_scenarios.sh and by every scenario):
 # the simulated devices, the button, the frame feeders, the trace of the LCD bus and the GPIO
 # line, background programs, waiting and checks. Runs as root in the chroot of the host root.

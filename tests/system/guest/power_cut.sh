@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # The power-cut test's guest program (run by /init in the chroot of the host root, one boot a
 # cycle): checks the disk the last boot left (e2fsck, PRAGMA integrity_check, every id in the
 # history), then runs rangefinderd soaking on it until the host kills QEMU.

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # The kernel rig's guest program (run by /init in the chroot of the host root): prepares the
 # devices once, then runs each scenario in turn with a timeout, writing PASS/FAIL lines to
 # $RIG_OUT/results.txt and each scenario's output to $RIG_OUT/<scenario>/.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The kernel rig's host-side artefacts: which kernel, the out-of-tree gpio-sim module and the
 # initramfs, each built once per kernel version and input hash and then reused. Sourced by rig.sh.
 # shellcheck shell=bash

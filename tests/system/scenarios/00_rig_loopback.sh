@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Rig self-check: frames written to each vivid output node come back on its capture node
 # byte for byte (the left camera is vivid instance 0, the right one instance 1).
 rig_check "the left capture node returns the left frames bit for bit" \

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Rig self-check: flipping the gpio-sim line's pull makes a falling and a rising edge that a
 # GPIO character-device consumer (libgpiod 1.6's gpiomon) sees, and the trace records both.
 read -r chip offset < <(gpiofind "$RIG_GPIO_LINE_NAME")

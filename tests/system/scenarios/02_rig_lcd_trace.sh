@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Rig self-check: SMBus send-byte writes to the LCD's address on the i2c-stub bus show up,
 # in order, as smbus_write trace lines.
 rig_check "i2cset sends 0x48 to $RIG_LCD_ADDR on bus $RIG_I2C_BUS" \

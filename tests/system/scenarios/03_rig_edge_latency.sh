@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Rig self-check: the GPIO-edge-to-last-LCD-byte latency from the kernel's timestamps. A
 # responder waits for the press with gpiomon (both edges, as the Button asks, so the kernel
 # reads the level), sleeps 300 ms and writes two bytes: the figure must be a little over 300 ms.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Rig self-check: vivid's `disconnect` control is a simulated unplug: a streaming capture fd
 # gets POLLERR and then ENODEV, the camera's feeder loses its output node too, new opens fail
 # while any fd is still open, the other camera goes on, and once the last fd is closed vivid

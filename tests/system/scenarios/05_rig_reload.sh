@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Rig self-check: vivid cannot be unloaded while a program holds one of its nodes open, can
 # be once every fd is closed, and after the reload both loopbacks work again.
 exec 9<>"$RIG_LEFT_CAP"

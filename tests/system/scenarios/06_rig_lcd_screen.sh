@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Rig self-check: the LCD can be read back. HD44780 4-bit initialisation and "Hi", sent as a
 # PCF8574 backpack takes them (P0=RS P2=EN P3=backlight P4-P7=D4-D7, one SMBus send-byte
 # per port write: data and RS set up, EN high, EN low), decode from the trace to the text

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Daemon: rangefinderd starts on the rig's devices (both vivid cameras, the gpio-sim trigger,
 # the i2c-stub LCD), says READY=1 over sd_notify, and its LCD, decoded from the I2C bus, goes
 # from the splash to the Ready screen. It is the shared daemon the later 1?_daemon_ scenarios use.

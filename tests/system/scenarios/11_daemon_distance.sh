@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Daemon: a press on the GPIO trigger, with the disc at a known distance in both cameras'
 # frames (exp2: 30 and 45 cm), shows that distance on the LCD within the data tests' 1.5 %,
 # logs the reading and stores it in the history (rangefinder history --json).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Daemon: a press with no red disc in the frames (the negatives without a target: an empty
 # scene, orange only, dim light) shows the no-target screen and logs a no_target reading.
 # rig-dataset: tests/data/negatives

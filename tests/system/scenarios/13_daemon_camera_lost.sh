@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Daemon: the left camera unplugged (vivid's disconnect control) -> "Left camera lost" on the
 # LCD and in the log, the daemon alive; it closes the lost camera, so vivid reconnects it, and
 # the daemon takes it back without a restart: the Ready screen, then a reading works again.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Daemon: vivid's inject_fatal_streaming_error kills the left camera's stream, and the reopen
 # that follows meets inject_vidioc_streamon_error (armed beforehand): the daemon shows the loss,
 # retries through the failed VIDIOC_STREAMON, streams again without a restart, and a reading

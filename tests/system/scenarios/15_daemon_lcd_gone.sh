@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Daemon: the LCD's I2C adapter goes away (i2c-stub unloaded between two updates: the driver
 # opens /dev/i2c-N per update, so nothing pins it) -> a press still measures, the daemon logs
 # "LCD/I2C error" and goes on; once i2c-stub is back its retry initialises the LCD again and

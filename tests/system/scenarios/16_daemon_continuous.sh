@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Daemon: a long press (held 1.5 s >= long_press_ms) enters continuous mode: the ▶ glyph at
 # the end of the LCD's first row and a live reading that follows the frames (45 then 30 cm);
 # a second long press leaves it, freezing (and storing) the reading, which then stays.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Daemon: the latency of a press, three times at 40 cm: from the trigger's edge interrupt to
 # the last LCD byte of the result, from the kernel's own timestamps (the trace), beside the
 # daemon's own figure for the same press (its log line: the edge event's timestamp to the end

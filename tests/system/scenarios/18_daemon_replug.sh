@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Daemon: a replug of both cameras with vivid reloaded under the running daemon. The left
 # camera is unplugged (vivid's disconnect, its /dev/rangefinder link removed as udev does) and
 # the right one streams on; then the right one goes too. vivid unloads, which it only does

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Daemon: the end of the shared daemon's run. Its watchdog keep-alives kept coming, every
 # reading it logged is in the history (the latency figures of each press get the history's
 # own, taken when the reading was committed), SIGTERM stops it cleanly (exit 0, STOPPING=1),

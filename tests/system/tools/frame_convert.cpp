@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rig_frame_convert: turns recorded frames (a dataset's left or right images, or PNG/JPEG
 // files) into the raw YUYV frames rig_frame_feeder writes to a vivid output node.
 #include <algorithm>

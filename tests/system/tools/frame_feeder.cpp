@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rig_frame_feeder: keeps writing YUYV frames (from rig_frame_convert) to a vivid output
 // node, looping, so vivid's loopback shows them on the paired capture node as a camera would.
 // It links no OpenCV on purpose: under emulation imgcodecs' ~140 libraries take 7-10 s to load.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rig_frame_grab: captures YUYV frames from a V4L2 capture node to files, or streams until
 // the device is lost and reports how the loss looked (POLLERR, then ENODEV).
 #include <algorithm>

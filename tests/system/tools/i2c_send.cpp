@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rig_i2c_send: sends bytes to an I2C device with SMBus "send byte", one transfer per byte, as
 // a PCF8574 LCD backpack takes them, so a scenario can draw on the simulated LCD bus.
 #include <cerrno>

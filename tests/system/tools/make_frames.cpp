@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rig_make_frames: writes a small dataset of seeded random-noise PNG pairs for the rig's
 // loopback self-check (noise, so any byte the loopback changed shows in a comparison).
 #include <cstdio>

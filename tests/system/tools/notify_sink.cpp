@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rig_notify_sink: the service manager's end of sd_notify for a daemon run without systemd:
 // prints each datagram on NOTIFY_SOCKET ("READY=1", "WATCHDOG=1", "STATUS=...") with its time.
 #include <cerrno>

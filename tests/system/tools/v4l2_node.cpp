@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A minimal V4L2 mmap-streaming node for the kernel rig's tools: open, YUYV format, buffers.
 #include "tests/system/tools/v4l2_node.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A minimal V4L2 mmap-streaming node for the kernel rig's own tools (feeder and grabber),
 // written apart from the camera driver so the rig does not check the driver with itself.
 #pragma once

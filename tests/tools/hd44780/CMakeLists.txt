@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The HD44780 emulator (a library the LCD tests use), the fake i2c-dev bus it sits on, and
 # hd44780_decode, which the kernel rig feeds with smbus_write trace lines.
 add_library(rangefinder_hd44780_emulator hd44780_emulator.cpp smbus_trace.cpp emulated_bus.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // EmulatedBus: the fake i2c-dev behind the Sys seam that feeds the HD44780 emulator.
 #include "tests/tools/hd44780/emulated_bus.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // EmulatedBus: an i2c-dev bus (behind the Sys seam) with the emulated LCD backpack on it, and its
 // clock.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // hd44780_decode: reads the kernel's smbus_write trace lines on stdin and prints the LCD's screen.
 #include <cstdio>
 #include <iostream>

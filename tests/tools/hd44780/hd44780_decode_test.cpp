@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of hd44780_decode: the driver's bytes as kernel trace lines in, the screen out.
 #include <algorithm>
 #include <cstdio>

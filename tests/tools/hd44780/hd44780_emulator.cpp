@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Hd44780Emulator: EN-falling-edge latching, nibble pairing and the instruction set of the
 // HD44780U.
 #include "tests/tools/hd44780/hd44780_emulator.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Hd44780Emulator: an HD44780 behind a PCF8574 backpack, fed the exact port bytes a driver writes.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the HD44780 emulator itself, on byte streams written out by hand from the datasheet.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Parses the kernel's smbus_write trace event ("i2c-0 a=027 f=0000 c=48 BYTE l=0 []").
 #include "tests/tools/hd44780/smbus_trace.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SMBus trace lines: the kernel's `smbus_write` trace event, parsed into the bytes put on the bus.
 #pragma once
 

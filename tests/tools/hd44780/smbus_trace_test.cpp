@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the smbus_write trace-line parser the decoder reads the kernel rig's bus with.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The stereo scene renderer: synthetic webcam pairs of a red disc for the recorded-frame datasets.
 find_package(tl-expected REQUIRED)
 

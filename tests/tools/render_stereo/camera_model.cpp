@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Camera presets, the distortion model in both directions, and parameter overrides.
 #include "tests/tools/render_stereo/camera_model.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A camera as the renderer models it: pinhole intrinsics, lens distortion and sensor behaviour.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A seeded random source whose numbers are the same on every platform and library version.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // render_stereo_scene: renders what two webcams on a stereo rig see of a red disc, to PNG/JPEG.
 #include <array>
 #include <cstdio>

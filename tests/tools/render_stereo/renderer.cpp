@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Ray casting, supersampling and the sensor model of the stereo scene renderer.
 #include "tests/tools/render_stereo/renderer.h"
 

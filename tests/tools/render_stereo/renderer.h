@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rendering one camera's view of a scene: exact ray/plane geometry, supersampled at edges,
 // then the sensor (blur, white balance, noise, tone curve, 8 bits, optional JPEG).
 #pragma once

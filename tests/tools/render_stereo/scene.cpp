@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shapes, light, colours and the object spec parser of the renderer's scene.
 #include "tests/tools/render_stereo/scene.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The world the renderer draws: flat objects with a pose and a pattern, paper, and light.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the measuring state machine: presses, the ring, continuous mode, camera loss,
 // sleep, saving and power-off, with fake ports and a fake clock.
 #include <vector>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Tests of the `rangefinder` command: in-process runs of every subcommand and bad input, and
 # the real binary against the contract.
 rangefinder_add_gtest(cli_test SOURCES cli_test.cpp history_command_test.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of `rangefinder calibrate` and `calibrate-stereo` on synthetic frames: the profile they
 // write, `measure --profile` with it, and the sets they refuse with the reason.
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of `rangefinder solve` and `rangefinder measure`: the JSON contract, exit codes and
 // every kind of bad input, run in-process through cli::run.
 #include <filesystem>

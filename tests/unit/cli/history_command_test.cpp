@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of `rangefinder history`: table, JSON Lines and CSV, --since and --limit, bad input,
 // a missing or corrupt database, and reading beside a writer.
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rangefinder list-cameras`: what a person (or a script, with --json) reads.
 #include <sstream>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of `rangefinder press`: exit codes and messages against a listening SocketButton and none.
 #include <atomic>
 #include <cstdlib>

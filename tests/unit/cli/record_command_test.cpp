@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of `rangefinder record`: pairs from the configured cameras (here a replayed dataset)
 // become a dataset the pipeline measures again; refusals are named.
 #include <gmock/gmock.h>

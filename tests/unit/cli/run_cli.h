@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Runs `rangefinder` in-process for a test, capturing exit code, stdout and stderr; JSON Lines.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the settings file: defaults, values, and a file:line message for every mistake.
 #include <fstream>
 #include <sstream>

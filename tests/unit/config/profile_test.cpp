@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Unit tests of calibration profiles: exact round trips, file:line errors, partial updates.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Tests of the daemon: its adapters in-process, and the real rangefinderd as a process
 # (settings errors, sd_notify, the control socket, the history, the demo).
 rangefinder_add_gtest(daemon_parts_test SOURCES history_store_test.cpp lcd_screen_test.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of rangefinderd as a process: bad settings exit 78 with file:line, sd_notify READY,
 // STATUS, WATCHDOG and STOPPING, a press on the control socket stored in the history, a clean
 // stop on SIGTERM, and the unattended demo.

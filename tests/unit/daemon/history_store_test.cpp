@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the daemon's Store on the history: the row a reading becomes, saving, and what
 // happens without a usable database.
 #include <gmock/gmock.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the LCD adapter: glyphs loaded, errors survived, failed updates retried.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The body's camera bar (enclosure_cad/parameters.scad) holds the cameras at the software's default
 // baseline.
 #include <fstream>

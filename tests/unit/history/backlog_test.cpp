@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the retry queue: readings wait while the disk is full and are saved in order after.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the history store: schema, append and queries, config dedup, concurrent readers,
 // a full disk, damaged and foreign files, and moving a corrupt file aside.
 #include <csignal>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A plausible stored reading for the history and `rangefinder history` tests.
 #pragma once
 

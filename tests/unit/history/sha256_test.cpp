@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the config key: SHA-256 against the FIPS 180-2 test vectors.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of history times: ISO 8601 UTC output and every accepted and refused --since form.
 #include <gtest/gtest.h>
 

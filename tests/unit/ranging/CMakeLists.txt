@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Unit tests of app/ranging: the cubic solver, the thesis' tables, statistics, readings, area
 # fits, fusion, the stereo calibration, outlines.
 rangefinder_add_gtest(ranging_test

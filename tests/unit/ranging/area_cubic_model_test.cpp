@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the thesis' cubic model against the thesis' own tables (4.3->4.4, 4.8->4.9, ...).
 #include <cmath>
 #include <utility>

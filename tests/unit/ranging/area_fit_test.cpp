@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Unit tests of the area fits: the pinhole model and the cubic by least squares, and their checks.
 #include <cmath>
 #include <vector>

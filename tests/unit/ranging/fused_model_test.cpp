@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Unit tests of the fusion of distance methods by their variances, and of span flags.
 #include <cmath>
 

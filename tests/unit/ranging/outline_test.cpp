@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Unit tests of the target's outline: the convex hull, the paper's corner merge (its eq. 1) and
 // alignment, circles and centroids.
 #include <cmath>

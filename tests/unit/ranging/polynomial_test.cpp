@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the real-root finder for cubics.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of pair readings and of combining repeated pairs into one reading.
 #include <vector>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the measurement statistics (robot paper eq. 2-4) and the thesis' eq. 3.3.
 #include <cmath>
 #include <vector>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the status words and how failures of the two sides are combined.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Unit tests of the stereo calibration on exactly projected chessboard corners: what it
 // recovers, and the sets it refuses with the reason.
 #include <cmath>

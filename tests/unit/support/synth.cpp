@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Synthetic frames for the unit tests.
 #include "tests/unit/support/synth.h"
 

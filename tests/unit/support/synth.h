@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Synthetic camera frames for unit tests: paper background, anti-aliased discs, YUYV.
 #pragma once
 

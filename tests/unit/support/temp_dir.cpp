@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Temporary folders for tests (mkdtemp under TMPDIR).
 #include "tests/unit/support/temp_dir.h"
 

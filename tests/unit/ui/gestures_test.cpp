@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the press gestures: short, long and very long presses from edge times.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the custom glyphs: valid CGRAM slots and 5-pixel rows.
 #include <set>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the screens: what a person reads on a 16x2 and a 20x4 display.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of finding a calibration chessboard's inner corners to a fraction of a pixel.
 #include <cmath>
 

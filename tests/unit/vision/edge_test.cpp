@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the sub-pixel edge of the un-eroded target and of an any-shape target.
 #include <algorithm>
 #include <cmath>

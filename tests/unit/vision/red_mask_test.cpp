@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the colour stages: HSV conversion, the two red bands, erosion, YUYV input.
 #include <stdexcept>
 

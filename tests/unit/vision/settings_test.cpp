@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the vision settings' defaults and range checks.
 #include <gtest/gtest.h>
 

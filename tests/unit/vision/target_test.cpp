@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the target stage on synthetic frames: area, centroid, border, roundness, choice.
 #include <cmath>
 #include <numbers>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Unit tests of drivers/camera: the dataset format, and the sources through the Sys seam with
 # scripted V4L2 devices.
 add_library(rangefinder_fake_v4l2 STATIC fake_v4l2.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // listV4l2Cameras over a built /dev and /sys tree whose nodes the scripted kernel answers.
 #include <filesystem>
 #include <fstream>

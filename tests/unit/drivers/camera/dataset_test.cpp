@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the dataset format: CSV fields, the manifest's checks, and strict image loading.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Camera names resolved through a /dev and /sys tree built by the test.
 #include <fstream>
 

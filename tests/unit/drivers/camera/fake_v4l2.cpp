@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scripted V4L2 devices of the camera tests: ioctls, buffers and faults as a driver gives them.
 #include "fake_v4l2.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A scripted V4L2 kernel behind the Sys seam: devices that answer the ioctls, hand out mmap'd
 // buffers from memory and fail on cue (format refusals, ENOSPC, EAGAIN, ENODEV, bad frames).
 #pragma once

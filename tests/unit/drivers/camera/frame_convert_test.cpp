@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // toBgr: BGR frames pass through, YUYV frames convert with the BT.601 colours.
 #include <gtest/gtest.h>
 

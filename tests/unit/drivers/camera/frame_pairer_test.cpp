@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FramePairer with scripted timestamps: tolerance, partners, drops and skew.
 #include <gtest/gtest.h>
 

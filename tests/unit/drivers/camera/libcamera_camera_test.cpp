@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The libcamera backend as far as a machine without a CSI camera can show it, in both builds.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // MjpegDecoder: good frames decode, every kind of bad frame is refused with a reason.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

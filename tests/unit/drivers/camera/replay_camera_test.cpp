@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ReplayCamera on a tiny dataset written by the test: order, looping, timing, errors.
 #include <filesystem>
 #include <fstream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // StereoSource over scripted sources (and two replayed datasets): pairs, losses, timeouts.
 #include <deque>
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // V4l2Camera against a scripted V4L2 device: negotiation, streaming, faults and recovery.
 #include <algorithm>
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Control names, look-up and values, on their own and against the scripted device.
 #include <fcntl.h>
 #include <gmock/gmock.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the control socket client and protocol: acks, no daemon, refused, denied, no answer.
 #include <future>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the Debouncer on scripted raw edges: bounces collapse, kernel timestamps survive.
 #include <random>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of GpioButton on a scripted line: wake-ups through its one fd, debounce, timestamps,
 // errors.
 #include <deque>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of KeyboardButton on a pseudo-terminal: raw mode, keys to presses, the terminal restored.
 #include <fcntl.h>
 #include <gmock/gmock.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of SocketButton on a real socket in a temporary directory: mode, presses, acks, stale
 // files.
 #include <fstream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers of the control-socket tests: a private temporary directory and raw socket peers.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of SyntheticPress: the edge pairs of keyboard and socket presses.
 #include <gtest/gtest.h>
 

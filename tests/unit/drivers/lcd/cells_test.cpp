@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of toCells and romCharacter: text to HD44780 character codes and back.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of Hd44780Lcd: what the emulated HD44780 shows, how many bytes it takes, and I2C faults.
 #include <cerrno>
 #include <cstring>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of TerminalDisplay: the LCD box drawn as plain lines or redrawn in place with ANSI.
 #include <sstream>
 
