@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "app/ranging/status.h"
+#include "app/version/version.h"
 
 namespace rangefinder::appliance {
 namespace {
@@ -64,7 +65,7 @@ void Appliance::setState(State s, const std::string& status) {
 
 void Appliance::start() {
     startedAt_ = lastActivity_ = now();
-    show(ui::splash(settings_.layout, RANGEFINDER_VERSION));
+    show(ui::splash(settings_.layout, version()));
     setState(State::Starting, "Starting");
     ports_.cameras.start();
 }

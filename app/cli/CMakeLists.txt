@@ -8,8 +8,7 @@ target_include_directories(rangefinder_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_cli
     PUBLIC rangefinder_ranging rangefinder_vision rangefinder_camera rangefinder_config
     PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json rangefinder_gpio rangefinder_history
-            rangefinder_daemon opencv_calib3d)
-target_compile_definitions(rangefinder_cli PRIVATE RANGEFINDER_VERSION="${PROJECT_VERSION}")
+            rangefinder_daemon rangefinder_version opencv_calib3d)
 
 add_executable(rangefinder main.cpp)
 target_link_libraries(rangefinder PRIVATE rangefinder_cli)

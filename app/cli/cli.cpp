@@ -7,13 +7,14 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli/commands.h"
+#include "app/version/version.h"
 
 namespace rangefinder::cli {
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
     CLI::App app{"rangefinder: stereo distance to a red disc, from two camera frames"};
     app.name("rangefinder");
-    app.set_version_flag("--version", "rangefinder " RANGEFINDER_VERSION);
+    app.set_version_flag("--version", "rangefinder " + std::string(version()));
     app.require_subcommand(1);
     app.footer(
         "Exit codes: 0 measured ok, 1 ran but not ok, 2 usage or bad input, 78 bad settings.");
@@ -37,7 +38,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e, out, err);
     } catch (const CLI::CallForVersion&) {
-        out << "rangefinder " RANGEFINDER_VERSION "\n";
+        out << "rangefinder " << version() << "\n";
         return kMeasured;
     } catch (const CLI::ParseError& e) {
         app.exit(e, out, err);

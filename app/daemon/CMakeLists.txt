@@ -9,10 +9,8 @@ target_include_directories(rangefinder_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_daemon
     PUBLIC rangefinder_appliance rangefinder_config rangefinder_history rangefinder_camera
            rangefinder_gpio rangefinder_lcd rangefinder_ui
-    PRIVATE rangefinder_log PkgConfig::SYSTEMD opencv_imgproc)
-target_compile_definitions(rangefinder_daemon PRIVATE RANGEFINDER_VERSION="${PROJECT_VERSION}")
+    PRIVATE rangefinder_log rangefinder_version PkgConfig::SYSTEMD opencv_imgproc)
 
 add_executable(rangefinderd main.cpp)
-target_link_libraries(rangefinderd PRIVATE rangefinder_daemon CLI11::CLI11)
-target_compile_definitions(rangefinderd PRIVATE RANGEFINDER_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rangefinderd PRIVATE rangefinder_daemon rangefinder_version CLI11::CLI11)
 install(TARGETS rangefinderd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -19,6 +19,7 @@
 #include "app/daemon/recorder.h"
 #include "app/daemon/service.h"
 #include "app/log/log.h"
+#include "app/version/version.h"
 #include "ui/glyphs.h"
 
 namespace rangefinder::daemon {
@@ -143,7 +144,7 @@ int runDaemon(const DaemonOptions& options) {
     }
     log::configure(journal ? log::Sink::Journal : log::Sink::Stderr, levels);
     auto logger = log::get("Appliance");
-    logger->info("rangefinderd " RANGEFINDER_VERSION " starting ({})",
+    logger->info("rangefinderd {} starting ({})", version(),
                  cfg.source.empty() ? std::string("default settings") : cfg.source.string());
 
     EventLoop loop;

@@ -5,12 +5,13 @@
 #include <CLI/CLI.hpp>
 
 #include "app/daemon/daemon.h"
+#include "app/version/version.h"
 
 int main(int argc, char** argv) {
     rangefinder::daemon::DaemonOptions options;
     CLI::App app{"rangefinderd: the handheld stereo rangefinder's daemon"};
     app.name("rangefinderd");
-    app.set_version_flag("--version", "rangefinderd " RANGEFINDER_VERSION);
+    app.set_version_flag("--version", "rangefinderd " + std::string(rangefinder::version()));
     std::string config, demo, state;
     app.add_option("--config", config,
                    "Settings file (default /etc/rangefinder/rangefinder.toml when it exists)");
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForVersion&) {
-        std::cout << "rangefinderd " RANGEFINDER_VERSION "\n";
+        std::cout << "rangefinderd " << rangefinder::version() << "\n";
         return 0;
     } catch (const CLI::ParseError& e) {
         app.exit(e);

@@ -415,7 +415,9 @@ TEST(AnUnknownSubcommand, IsAUsageError) {
 TEST(TheVersionFlag, PrintsTheVersionOnALine) {
     const Outcome r = rangefinder({"--version"});
     EXPECT_EQ(r.code, 0);
-    EXPECT_THAT(r.out, ::testing::MatchesRegex("rangefinder [0-9]+\\.[0-9]+\\.[0-9]+\n"));
+    EXPECT_THAT(r.out,
+                ::testing::MatchesRegex(
+                    "rangefinder [0-9]+\\.[0-9]+\\.[0-9]+(-[0-9]+-g[0-9a-f]+)?(\\+dirty)?\n"));
 }
 
 } // namespace
