@@ -11,7 +11,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(RANGEFINDER_WERROR "Treat compiler warnings as errors" ON)
+# Warnings are errors in the test command and CI (tests/run_all.sh), not in a user's or a
+# packager's build, where a newer compiler's new warning must not break the build.
+option(RANGEFINDER_WERROR "Treat compiler warnings as errors" OFF)
 option(RANGEFINDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BUILD_TESTING "Build the tests" ON)
 

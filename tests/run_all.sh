@@ -8,12 +8,12 @@ jobs=${JOBS:-2}
 
 bash tests/tools/install_deps.sh --tests
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRANGEFINDER_WERROR=ON
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 # The sanitizer build is also the build without libcamera, so both configurations are built.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRANGEFINDER_SANITIZE=ON \
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRANGEFINDER_SANITIZE=ON -DRANGEFINDER_WERROR=ON \
     -DRANGEFINDER_WITH_LIBCAMERA=OFF
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
