@@ -4,7 +4,7 @@
 
 namespace rangefinder::ui {
 
-std::optional<Gesture> GestureRecognizer::pressed(Time at) {
+std::optional<Gesture> GestureRecognizer::pressed(core::Time at) {
     if (!pressedAt_) { // a second press edge without a release is a bounce the debounce missed
         pressedAt_ = at;
         veryLongFired_ = false;
@@ -12,10 +12,10 @@ std::optional<Gesture> GestureRecognizer::pressed(Time at) {
     return std::nullopt;
 }
 
-std::optional<Gesture> GestureRecognizer::released(Time at) {
+std::optional<Gesture> GestureRecognizer::released(core::Time at) {
     if (!pressedAt_)
         return std::nullopt;
-    const Time held = at - *pressedAt_;
+    const core::Time held = at - *pressedAt_;
     const bool fired = veryLongFired_;
     pressedAt_.reset();
     veryLongFired_ = false;
@@ -28,7 +28,7 @@ std::optional<Gesture> GestureRecognizer::released(Time at) {
     return Gesture::Short;
 }
 
-std::optional<Gesture> GestureRecognizer::tick(Time now) {
+std::optional<Gesture> GestureRecognizer::tick(core::Time now) {
     if (!pressedAt_ || veryLongFired_)
         return std::nullopt;
     if (now - *pressedAt_ >= settings_.veryLongPress) {
@@ -38,14 +38,14 @@ std::optional<Gesture> GestureRecognizer::tick(Time now) {
     return std::nullopt;
 }
 
-std::optional<GestureRecognizer::Time> GestureRecognizer::deadline() const {
+std::optional<core::Time> GestureRecognizer::deadline() const {
     if (!pressedAt_ || veryLongFired_)
         return std::nullopt;
     return *pressedAt_ + settings_.veryLongPress;
 }
 
-GestureRecognizer::Time GestureRecognizer::heldFor(Time now) const {
-    return pressedAt_ ? now - *pressedAt_ : Time{0};
+core::Time GestureRecognizer::heldFor(core::Time now) const {
+    return pressedAt_ ? now - *pressedAt_ : core::Time{0};
 }
 
 } // namespace rangefinder::ui

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <optional>
 
+#include "base/core/clock.h"
+
 namespace rangefinder::ui {
 
 enum class Gesture {
@@ -23,23 +25,21 @@ struct GestureSettings {
 // the user still holds the button; its release is then ignored.
 class GestureRecognizer {
 public:
-    using Time = std::chrono::nanoseconds;
-
     explicit GestureRecognizer(GestureSettings settings = {}) : settings_(settings) {}
 
-    std::optional<Gesture> pressed(Time at);
-    std::optional<Gesture> released(Time at);
-    std::optional<Gesture> tick(Time now);
+    std::optional<Gesture> pressed(core::Time at);
+    std::optional<Gesture> released(core::Time at);
+    std::optional<Gesture> tick(core::Time now);
 
     bool held() const { return pressedAt_.has_value(); }
     // When tick() next has something to say (the very-long threshold), if held.
-    std::optional<Time> deadline() const;
+    std::optional<core::Time> deadline() const;
     // How long the button has been held at `now` (0 when not held).
-    Time heldFor(Time now) const;
+    core::Time heldFor(core::Time now) const;
 
 private:
     GestureSettings settings_;
-    std::optional<Time> pressedAt_;
+    std::optional<core::Time> pressedAt_;
     bool veryLongFired_ = false;
 };
 

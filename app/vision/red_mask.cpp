@@ -9,16 +9,16 @@
 
 namespace rangefinder::vision {
 
-void toHsv(const cv::Mat& frame, PixelFormat format, cv::Mat& hsv, cv::Mat& scratch) {
+void toHsv(const cv::Mat& frame, core::PixelFormat format, cv::Mat& hsv, cv::Mat& scratch) {
     if (frame.empty())
         throw std::invalid_argument("toHsv: empty frame");
     switch (format) {
-    case PixelFormat::Bgr:
+    case core::PixelFormat::Bgr:
         if (frame.type() != CV_8UC3)
             throw std::invalid_argument("toHsv: a BGR frame must be CV_8UC3");
         cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV);
         return;
-    case PixelFormat::Yuyv:
+    case core::PixelFormat::Yuyv:
         if (frame.type() != CV_8UC2 || frame.cols % 2 != 0)
             throw std::invalid_argument("toHsv: a YUYV frame must be CV_8UC2 with an even width");
         cv::cvtColor(frame, scratch, cv::COLOR_YUV2BGR_YUYV);

@@ -5,17 +5,14 @@
 #include <opencv2/core/mat.hpp>
 
 #include "app/vision/settings.h"
+#include "base/core/pixel_format.h"
 
 namespace rangefinder::vision {
-
-// How the bytes of a frame are laid out: OpenCV's BGR (CV_8UC3, what imread gives) or
-// packed YUYV 4:2:2 (CV_8UC2, one Y and one alternating U/V per pixel: V4L2_PIX_FMT_YUYV).
-enum class PixelFormat { Bgr, Yuyv };
 
 // Converts a frame to HSV (OpenCV's 0..179 hue) in `hsv`, reusing its buffer. `scratch`
 // holds the BGR intermediate of a YUYV frame. Throws std::invalid_argument when the Mat's
 // type does not match `format`.
-void toHsv(const cv::Mat& frame, PixelFormat format, cv::Mat& hsv, cv::Mat& scratch);
+void toHsv(const cv::Mat& frame, core::PixelFormat format, cv::Mat& hsv, cv::Mat& scratch);
 
 // 255 where the pixel is red (either hue band, within the S and V limits), 0 elsewhere.
 void redMask(const cv::Mat& hsv, const RedThreshold& red, cv::Mat& mask, cv::Mat& scratch);

@@ -27,15 +27,16 @@ std::string_view toString(TargetStatus status) {
 
 TargetDetector::TargetDetector(VisionSettings settings) : settings_(settings) {}
 
-Detection TargetDetector::detect(const cv::Mat& frame, PixelFormat format) {
+Detection TargetDetector::detect(const cv::Mat& frame, core::PixelFormat format) {
     toHsv(frame, format, hsv_, bgr_);
     vision::redMask(hsv_, settings_.red, mask_, scratch_);
     erodeMask(mask_, settings_.erodeIterations, settings_.erodeKernelSize, eroded_);
     Detection detection = measure(eroded_);
     if (settings_.subpixelEdge && detection.status == TargetStatus::Ok) {
-        Edge edge = subpixelEdge(
-            format == PixelFormat::Bgr ? frame : bgr_, labels_, targetLabel_, detection.blob->box,
-            settings_.erodeIterations * (settings_.erodeKernelSize / 2), edgeBuffers_);
+        Edge edge =
+            subpixelEdge(format == core::PixelFormat::Bgr ? frame : bgr_, labels_, targetLabel_,
+                         detection.blob->box,
+                         settings_.erodeIterations * (settings_.erodeKernelSize / 2), edgeBuffers_);
         detection.blob->edge = std::move(edge.points);
         detection.blob->edgeNormals = std::move(edge.normals);
     }

@@ -57,7 +57,7 @@ class TargetDetector {
 public:
     explicit TargetDetector(VisionSettings settings = {});
 
-    Detection detect(const cv::Mat& frame, PixelFormat format = PixelFormat::Bgr);
+    Detection detect(const cv::Mat& frame, core::PixelFormat format = core::PixelFormat::Bgr);
 
     const VisionSettings& settings() const { return settings_; }
     const cv::Mat& redMask() const { return mask_; }      // before erosion

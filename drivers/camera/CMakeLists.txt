@@ -27,9 +27,9 @@ add_library(rangefinder_camera
     dataset.cpp device_path.cpp v4l2_device.cpp v4l2_controls.cpp mjpeg_decoder.cpp
     v4l2_camera.cpp replay_camera.cpp frame_pairer.cpp stereo_source.cpp frame_convert.cpp
     camera_list.cpp reopener.cpp ${libcamera_source})
-target_include_directories(rangefinder_camera PUBLIC ${PROJECT_SOURCE_DIR})
+rangefinder_expose(rangefinder_camera)
 target_link_libraries(rangefinder_camera
-    PUBLIC opencv_core tl::expected rangefinder_sys Threads::Threads
+    PUBLIC rangefinder_core opencv_core tl::expected rangefinder_sys Threads::Threads
     PRIVATE opencv_imgcodecs opencv_imgproc rangefinder_log PkgConfig::TURBOJPEG)
 if(LIBCAMERA_FOUND)
     target_link_libraries(rangefinder_camera PRIVATE PkgConfig::LIBCAMERA)

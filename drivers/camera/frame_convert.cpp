@@ -7,7 +7,7 @@
 namespace rangefinder::drivers {
 
 cv::Mat toBgr(const Frame& frame) {
-    if (frame.format == PixelFormat::Bgr || frame.image.empty())
+    if (frame.format == core::PixelFormat::Bgr || frame.image.empty())
         return frame.image;
     cv::Mat bgr;
     cv::cvtColor(frame.image, bgr, cv::COLOR_YUV2BGR_YUYV);

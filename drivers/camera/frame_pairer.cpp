@@ -18,7 +18,7 @@ FramePairer::FramePairer(PairerSettings settings) : settings_(settings) {
     settings_.depth = std::max<std::size_t>(1, settings_.depth);
 }
 
-void FramePairer::push(Side side, Frame frame) {
+void FramePairer::push(core::Side side, Frame frame) {
     Track& t = track(side);
     if (t.lastTime) {
         const auto interval = frame.time - *t.lastTime;
@@ -46,7 +46,7 @@ std::chrono::nanoseconds FramePairer::tolerance() const {
     return period / 2;
 }
 
-void FramePairer::dropFront(Side side) {
+void FramePairer::dropFront(core::Side side) {
     queue(side).pop_front();
     ++unpaired_;
 }
@@ -60,16 +60,16 @@ std::optional<StereoFrame> FramePairer::pop() {
         if (absolute(dt) > tol) {
             // The earlier frame is too old for the other side's oldest frame, and so for
             // every later one.
-            dropFront(dt < dt.zero() ? Side::Left : Side::Right);
+            dropFront(dt < dt.zero() ? core::Side::Left : core::Side::Right);
             continue;
         }
         // Within tolerance; but the earlier side's next frame may be closer still.
         if (dt < dt.zero() && l.size() > 1 && absolute(l[1].time - r.front().time) < absolute(dt)) {
-            dropFront(Side::Left);
+            dropFront(core::Side::Left);
             continue;
         }
         if (dt > dt.zero() && r.size() > 1 && absolute(l.front().time - r[1].time) < absolute(dt)) {
-            dropFront(Side::Right);
+            dropFront(core::Side::Right);
             continue;
         }
         StereoFrame pair{std::move(l.front()), std::move(r.front()), dt};

@@ -8,8 +8,8 @@
 #include <deque>
 #include <optional>
 
+#include "base/core/side.h"
 #include "drivers/camera/frame_source.h"
-#include "drivers/camera/side.h"
 
 namespace rangefinder::drivers {
 
@@ -32,7 +32,7 @@ public:
     explicit FramePairer(PairerSettings settings = {});
 
     // Frames of one side must come in capture order.
-    void push(Side side, Frame frame);
+    void push(core::Side side, Frame frame);
 
     // The oldest pair within the tolerance, if any. A frame that can no longer be paired
     // (every frame of the other side is too late for it, or a closer one follows it) is
@@ -41,7 +41,7 @@ public:
 
     void clear();
     std::chrono::nanoseconds tolerance() const;
-    std::size_t queued(Side side) const { return queue(side).size(); }
+    std::size_t queued(core::Side side) const { return queue(side).size(); }
     std::uint64_t unpaired() const { return unpaired_; }
 
 private:
@@ -50,12 +50,12 @@ private:
         std::optional<std::chrono::nanoseconds> lastTime;
         std::chrono::nanoseconds period{}; // smoothed frame interval; 0 until measured
     };
-    std::deque<Frame>& queue(Side side) { return track(side).frames; }
-    const std::deque<Frame>& queue(Side side) const {
-        return side == Side::Left ? left_.frames : right_.frames;
+    std::deque<Frame>& queue(core::Side side) { return track(side).frames; }
+    const std::deque<Frame>& queue(core::Side side) const {
+        return side == core::Side::Left ? left_.frames : right_.frames;
     }
-    Track& track(Side side) { return side == Side::Left ? left_ : right_; }
-    void dropFront(Side side);
+    Track& track(core::Side side) { return side == core::Side::Left ? left_ : right_; }
+    void dropFront(core::Side side);
 
     PairerSettings settings_;
     Track left_, right_;

@@ -9,17 +9,18 @@
 #include <opencv2/core/mat.hpp>
 #include <tl/expected.hpp>
 
+#include "base/core/clock.h"
+#include "base/core/pixel_format.h"
+
 namespace rangefinder::drivers {
 
-// How a frame's bytes are laid out: BGR (CV_8UC3) or packed YUYV 4:2:2 (CV_8UC2, as
-// V4L2_PIX_FMT_YUYV). MJPEG is decoded to BGR by the source.
-enum class PixelFormat { Bgr, Yuyv };
+// A frame's bytes are BGR or YUYV (core::PixelFormat); MJPEG is decoded to BGR by the source.
 
 struct Frame {
     cv::Mat image; // owns its pixels: valid after the source moves on
-    PixelFormat format = PixelFormat::Bgr;
-    std::chrono::nanoseconds time{}; // CLOCK_MONOTONIC when the frame was captured
-    std::uint32_t sequence = 0;      // the driver's sequence number (gaps are drops)
+    core::PixelFormat format = core::PixelFormat::Bgr;
+    core::Time time{};          // when the frame was captured
+    std::uint32_t sequence = 0; // the driver's sequence number (gaps are drops)
 };
 
 enum class FrameErrorKind {
@@ -50,7 +51,7 @@ public:
 
     // Opens the device, negotiates the format and starts streaming. The constructor never
     // touches hardware; this reports what went wrong.
-    virtual tl::expected<void, FrameError> open() = 0;
+    [[nodiscard]] virtual tl::expected<void, FrameError> open() = 0;
 
     // Stops streaming and releases every fd, mapping and buffer.
     virtual void close() = 0;
@@ -58,7 +59,8 @@ public:
     // Waits up to `timeout` for the next frame. A lost source reopens itself: while lost,
     // each call tries open() again (at most once per retry interval) and returns Lost until
     // the device is back; then frames flow again and stats().reopens counts it.
-    virtual tl::expected<Frame, FrameError> next(std::chrono::milliseconds timeout) = 0;
+    [[nodiscard]] virtual tl::expected<Frame, FrameError>
+    next(std::chrono::milliseconds timeout) = 0;
 
     virtual bool streaming() const = 0;
     virtual FrameStats stats() const = 0;

@@ -14,18 +14,17 @@
 #include <libcamera/libcamera.h>
 #include <sys/mman.h>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 #include "drivers/camera/mjpeg_decoder.h"
 #include "drivers/camera/reopener.h"
 
 namespace rangefinder::drivers {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 namespace lc = libcamera;
 
 std::shared_ptr<spdlog::logger> logger() {
-    return log::get("Camera");
+    return log::get(log::Category::Camera);
 }
 
 FrameError error(FrameErrorKind kind, std::string message) {
@@ -114,7 +113,7 @@ private:
     std::map<const lc::FrameBuffer*, std::vector<const Mapping*>> planes_;
     std::deque<Mapping> mappings_; // a deque: planes_ points into it as it grows
     std::vector<std::unique_ptr<lc::Request>> requests_;
-    PixelFormat format_ = PixelFormat::Bgr;
+    core::PixelFormat format_ = core::PixelFormat::Bgr;
     bool mjpeg_ = false;
     unsigned stride_ = 0;
     MjpegDecoder decoder_;
@@ -187,9 +186,9 @@ tl::expected<void, FrameError> LibcameraCamera::start() {
                                         ", the pipeline gives " + sc.size.toString()));
     mjpeg_ = sc.pixelFormat == lc::formats::MJPEG;
     if (sc.pixelFormat == lc::formats::RGB888 || mjpeg_)
-        format_ = PixelFormat::Bgr;
+        format_ = core::PixelFormat::Bgr;
     else if (sc.pixelFormat == lc::formats::YUYV)
-        format_ = PixelFormat::Yuyv;
+        format_ = core::PixelFormat::Yuyv;
     else
         return tl::unexpected(error(FrameErrorKind::Failed, name() + ": the pipeline offers " +
                                                                 sc.pixelFormat.toString() +
@@ -336,9 +335,9 @@ tl::expected<Frame, std::string> LibcameraCamera::copyOut(const lc::FrameBuffer&
             return tl::unexpected(bgr.error());
         frame.image = std::move(*bgr);
     } else {
-        const int type = format_ == PixelFormat::Yuyv ? CV_8UC2 : CV_8UC3;
-        const std::size_t row =
-            static_cast<std::size_t>(settings_.width) * (format_ == PixelFormat::Yuyv ? 2 : 3);
+        const int type = format_ == core::PixelFormat::Yuyv ? CV_8UC2 : CV_8UC3;
+        const std::size_t row = static_cast<std::size_t>(settings_.width) *
+                                (format_ == core::PixelFormat::Yuyv ? 2 : 3);
         const std::size_t stride = stride_ ? stride_ : row;
         if (used < stride * (settings_.height - 1) + row)
             return tl::unexpected("short buffer: " + std::to_string(used) + " bytes");
@@ -352,14 +351,15 @@ tl::expected<Frame, std::string> LibcameraCamera::copyOut(const lc::FrameBuffer&
 }
 
 tl::expected<Frame, FrameError> LibcameraCamera::next(std::chrono::milliseconds timeout) {
-    const auto deadline = Clock::now() + timeout;
+    const auto deadline = core::monotonicNow() + timeout;
     if (auto e = reopen_.ready(deadline, name(), [this] { return open(); }))
         return tl::unexpected(*e);
     for (;;) {
         lc::Request* request = nullptr;
         {
             std::unique_lock lock(mutex_);
-            ready_.wait_until(lock, deadline, [&] { return gone_ || !completed_.empty(); });
+            ready_.wait_for(lock, deadline - core::monotonicNow(),
+                            [&] { return gone_ || !completed_.empty(); });
             if (gone_) {
                 lock.unlock();
                 return tl::unexpected(lose(name() + ": camera disconnected"));

@@ -4,7 +4,7 @@
 
 #include <thread>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 
 namespace rangefinder::drivers {
 
@@ -18,7 +18,7 @@ void Reopener::lost(std::string message) {
     state_ = State::Lost;
     recovering_ = true;
     lastError_ = std::move(message);
-    lastAttempt_ = std::chrono::steady_clock::now();
+    lastAttempt_ = core::monotonicNow();
 }
 
 void Reopener::closed() {
@@ -27,7 +27,7 @@ void Reopener::closed() {
 }
 
 std::optional<FrameError>
-Reopener::ready(std::chrono::steady_clock::time_point deadline, const std::string& name,
+Reopener::ready(core::Time deadline, const std::string& name,
                 const std::function<tl::expected<void, FrameError>()>& reopen) {
     if (state_ == State::Streaming)
         return std::nullopt;
@@ -35,17 +35,18 @@ Reopener::ready(std::chrono::steady_clock::time_point deadline, const std::strin
         return FrameError{FrameErrorKind::Failed, name + ": not open (call open() first)"};
     const auto due = lastAttempt_ + interval_;
     if (due > deadline) {
-        std::this_thread::sleep_until(deadline);
+        std::this_thread::sleep_for(deadline - core::monotonicNow());
         return FrameError{FrameErrorKind::Lost, lastError_};
     }
-    std::this_thread::sleep_until(due);
+    std::this_thread::sleep_for(due - core::monotonicNow());
     const std::string previous = lastError_;
     if (auto r = reopen(); !r) {
         // Each new reason once (a camera unplugged for an hour is one line, not thousands),
         // so a reopen that fails differently, e.g. at VIDIOC_STREAMON, is not silent.
         if (r.error().message != previous)
-            log::get("Camera")->warn("{}: reopening failed: {}; retrying every {} ms", name,
-                                     r.error().message, interval_.count());
+            log::get(log::Category::Camera)
+                ->warn("{}: reopening failed: {}; retrying every {} ms", name, r.error().message,
+                       interval_.count());
         return FrameError{FrameErrorKind::Lost, r.error().message};
     }
     return std::nullopt;

@@ -29,8 +29,7 @@ public:
     // sleeps the timeout out, so a caller looping on next() does not spin. Otherwise the
     // error next() returns: Lost (with the last reason) or Failed when closed. A failed
     // retry is logged (Camera, warning) when its reason differs from the one before.
-    std::optional<FrameError> ready(std::chrono::steady_clock::time_point deadline,
-                                    const std::string& name,
+    std::optional<FrameError> ready(core::Time deadline, const std::string& name,
                                     const std::function<tl::expected<void, FrameError>()>& reopen);
 
 private:
@@ -39,7 +38,7 @@ private:
     State state_ = State::Closed;
     bool recovering_ = false;
     std::string lastError_;
-    std::chrono::steady_clock::time_point lastAttempt_{};
+    core::Time lastAttempt_{};
 };
 
 } // namespace rangefinder::drivers

@@ -9,8 +9,6 @@
 
 namespace rangefinder::drivers {
 
-using Clock = std::chrono::steady_clock;
-
 ReplayCamera::ReplayCamera(ReplaySettings settings) : settings_(std::move(settings)) {}
 
 std::string ReplayCamera::name() const {
@@ -30,8 +28,8 @@ tl::expected<void, FrameError> ReplayCamera::open() {
             FrameError{FrameErrorKind::Failed, dataset->manifest.string() + ": no frames to play"});
     std::vector<cv::Mat> images;
     for (const DatasetRow& row : dataset->rows) {
-        auto image = loadImage(settings_.side == Side::Left ? dataset->leftPath(row)
-                                                            : dataset->rightPath(row));
+        auto image = loadImage(settings_.side == core::Side::Left ? dataset->leftPath(row)
+                                                                  : dataset->rightPath(row));
         if (!image)
             return tl::unexpected(FrameError{FrameErrorKind::Failed,
                                              dataset->manifest.string() + ":" +
@@ -41,7 +39,7 @@ tl::expected<void, FrameError> ReplayCamera::open() {
     images_ = std::move(images);
     period_ =
         std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(1e9 / settings_.fps)));
-    start_ = Clock::now();
+    start_ = core::monotonicNow();
     sequence_ = 0;
     return {};
 }
@@ -55,8 +53,8 @@ tl::expected<Frame, FrameError> ReplayCamera::next(std::chrono::milliseconds tim
         return tl::unexpected(
             FrameError{FrameErrorKind::Failed, name() + ": not open (call open() first)"});
     if (settings_.paced) {
-        const auto now = Clock::now();
-        const auto due = start_ + sequence_ * period_;
+        const auto now = core::monotonicNow();
+        const core::Time due = frameTime();
         if (now >= due + period_) {
             // Behind by whole frames: those were "captured" while nobody was reading.
             const auto behind = static_cast<std::uint64_t>((now - due) / period_);
@@ -67,14 +65,14 @@ tl::expected<Frame, FrameError> ReplayCamera::next(std::chrono::milliseconds tim
             return tl::unexpected(
                 FrameError{FrameErrorKind::Timeout, name() + ": no frame within the timeout"});
         } else {
-            std::this_thread::sleep_until(due);
+            std::this_thread::sleep_for(due - now);
         }
     }
     Frame frame;
     // A copy: the caller may write into its frame without changing the next loop's.
     frame.image = images_[sequence_ % images_.size()].clone();
-    frame.format = PixelFormat::Bgr;
-    frame.time = (start_ + sequence_ * period_).time_since_epoch();
+    frame.format = core::PixelFormat::Bgr;
+    frame.time = frameTime();
     frame.sequence = static_cast<std::uint32_t>(sequence_);
     ++sequence_;
     ++stats_.frames;

@@ -6,14 +6,14 @@
 #include <filesystem>
 #include <vector>
 
+#include "base/core/side.h"
 #include "drivers/camera/frame_source.h"
-#include "drivers/camera/side.h"
 
 namespace rangefinder::drivers {
 
 struct ReplaySettings {
-    std::filesystem::path dataset; // a folder with manifest.csv (DESIGN.md)
-    Side side = Side::Left;        // which column to play
+    std::filesystem::path dataset;      // a folder with manifest.csv (DESIGN.md)
+    core::Side side = core::Side::Left; // which column to play
     double fps = 30;
     // Paced: next() waits for each frame's time, and a consumer that falls behind misses
     // frames (counted as dropped), as with a camera. Unpaced: every frame at once, in order,
@@ -39,9 +39,12 @@ public:
 private:
     ReplaySettings settings_;
     std::vector<cv::Mat> images_;
-    std::chrono::steady_clock::time_point start_{};
+    core::Time start_{};
     std::chrono::nanoseconds period_{};
     std::uint64_t sequence_ = 0;
+
+    // When frame `sequence_` is due: signed, so "how long until" may be negative.
+    core::Time frameTime() const { return start_ + static_cast<std::int64_t>(sequence_) * period_; }
     FrameStats stats_;
 };
 

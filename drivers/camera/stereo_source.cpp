@@ -4,16 +4,10 @@
 
 #include <time.h>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 
 namespace rangefinder::drivers {
 namespace {
-
-std::chrono::nanoseconds monotonicNow() {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec);
-}
 
 std::chrono::nanoseconds absolute(std::chrono::nanoseconds d) {
     return d < d.zero() ? -d : d;
@@ -38,7 +32,7 @@ tl::expected<void, StereoError> StereoSource::start() {
     if (running_)
         return {};
     std::optional<StereoError> failure;
-    for (Side side : {Side::Left, Side::Right}) {
+    for (core::Side side : {core::Side::Left, core::Side::Right}) {
         Channel& c = channel(side);
         auto r = c.source->open();
         std::lock_guard lock(mutex_);
@@ -46,7 +40,8 @@ tl::expected<void, StereoError> StereoSource::start() {
         c.error = r ? std::string() : r.error().message;
         if (!r) {
             ++c.losses;
-            log::get("Camera")->warn("{} camera did not open: {}", toString(side), c.error);
+            log::get(log::Category::Camera)
+                ->warn("{} camera did not open: {}", toString(side), c.error);
             if (failure) {
                 failure->side.reset();
                 failure->message += "; " + c.error;
@@ -56,8 +51,8 @@ tl::expected<void, StereoError> StereoSource::start() {
         }
     }
     running_ = true;
-    leftThread_ = std::jthread([this](std::stop_token st) { capture(Side::Left, st); });
-    rightThread_ = std::jthread([this](std::stop_token st) { capture(Side::Right, st); });
+    leftThread_ = std::jthread([this](std::stop_token st) { capture(core::Side::Left, st); });
+    rightThread_ = std::jthread([this](std::stop_token st) { capture(core::Side::Right, st); });
     if (failure)
         return tl::unexpected(*failure);
     return {};
@@ -76,7 +71,7 @@ void StereoSource::stop() {
     running_ = false;
 }
 
-void StereoSource::capture(Side side, std::stop_token stop) {
+void StereoSource::capture(core::Side side, std::stop_token stop) {
     Channel& c = channel(side);
     while (!stop.stop_requested()) {
         auto r = c.source->next(settings_.captureTimeout);
@@ -103,7 +98,7 @@ void StereoSource::capture(Side side, std::stop_token stop) {
 
 std::optional<StereoError> StereoSource::lossToReport(bool all) {
     std::optional<StereoError> e;
-    for (Side side : {Side::Left, Side::Right}) {
+    for (core::Side side : {core::Side::Left, core::Side::Right}) {
         Channel& c = channel(side);
         if (!c.lost || (!all && c.reported == c.losses))
             continue;
@@ -119,7 +114,7 @@ std::optional<StereoError> StereoSource::lossToReport(bool all) {
 }
 
 tl::expected<StereoFrame, StereoError> StereoSource::next(std::chrono::milliseconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    const core::Time deadline = core::monotonicNow() + timeout;
     std::unique_lock lock(mutex_);
     if (!running_)
         return tl::unexpected(
@@ -132,7 +127,7 @@ tl::expected<StereoFrame, StereoError> StereoSource::next(std::chrono::milliseco
         }
         if (auto loss = lossToReport(false))
             return tl::unexpected(*loss);
-        if (changed_.wait_until(lock, deadline) == std::cv_status::timeout)
+        if (changed_.wait_for(lock, deadline - core::monotonicNow()) == std::cv_status::timeout)
             break;
     }
     if (auto pair = pairer_.pop()) {
@@ -141,11 +136,11 @@ tl::expected<StereoFrame, StereoError> StereoSource::next(std::chrono::milliseco
     }
     if (auto loss = lossToReport(true))
         return tl::unexpected(*loss);
-    const bool leftSilent = pairer_.queued(Side::Left) == 0;
-    const bool rightSilent = pairer_.queued(Side::Right) == 0;
-    std::optional<Side> side;
+    const bool leftSilent = pairer_.queued(core::Side::Left) == 0;
+    const bool rightSilent = pairer_.queued(core::Side::Right) == 0;
+    std::optional<core::Side> side;
     if (leftSilent != rightSilent)
-        side = leftSilent ? Side::Left : Side::Right;
+        side = leftSilent ? core::Side::Left : core::Side::Right;
     // pop() leaves at most one side with frames.
     const std::string what = leftSilent && rightSilent ? "no frame from either camera"
                              : leftSilent ? "no frame from the left camera (" + left_.name + ")"
@@ -156,15 +151,15 @@ tl::expected<StereoFrame, StereoError> StereoSource::next(std::chrono::milliseco
 void StereoSource::discard() {
     std::lock_guard lock(mutex_);
     pairer_.clear();
-    notBefore_ = monotonicNow();
+    notBefore_ = core::monotonicNow();
 }
 
-bool StereoSource::lost(Side side) const {
+bool StereoSource::lost(core::Side side) const {
     std::lock_guard lock(mutex_);
     return channel(side).lost;
 }
 
-std::string StereoSource::name(Side side) const {
+std::string StereoSource::name(core::Side side) const {
     return channel(side).name;
 }
 

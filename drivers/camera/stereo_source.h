@@ -12,9 +12,9 @@
 #include <string>
 #include <thread>
 
+#include "base/core/side.h"
 #include "drivers/camera/frame_pairer.h"
 #include "drivers/camera/frame_source.h"
-#include "drivers/camera/side.h"
 
 namespace rangefinder::drivers {
 
@@ -26,7 +26,7 @@ struct StereoSettings {
 
 struct StereoError {
     FrameErrorKind kind = FrameErrorKind::Failed;
-    std::optional<Side> side; // the camera concerned; empty when it is both
+    std::optional<core::Side> side; // the camera concerned; empty when it is both
     std::string message;
 };
 
@@ -52,7 +52,7 @@ public:
     // Opens both sources and starts the capture threads. The threads run even when a source
     // failed to open: that side is then lost and retried like a lost camera. The error
     // names the side(s) that did not open.
-    tl::expected<void, StereoError> start();
+    [[nodiscard]] tl::expected<void, StereoError> start();
     // Stops the threads and closes both sources.
     void stop();
     bool running() const { return running_; }
@@ -60,14 +60,14 @@ public:
     // The next pair, waiting up to `timeout`. A side that becomes lost is reported (Lost,
     // with the side) at once; while it stays lost, next() waits out its timeout and says Lost
     // again, so a caller looping on next() does not spin. Timeout names the silent side.
-    tl::expected<StereoFrame, StereoError> next(std::chrono::milliseconds timeout);
+    [[nodiscard]] tl::expected<StereoFrame, StereoError> next(std::chrono::milliseconds timeout);
 
     // Drops every queued frame and any frame captured before now: the next pair is one taken
     // after this call (the press that asked for it).
     void discard();
 
-    bool lost(Side side) const;
-    std::string name(Side side) const;
+    bool lost(core::Side side) const;
+    std::string name(core::Side side) const;
     StereoStats stats() const;
 
 private:
@@ -80,9 +80,11 @@ private:
         std::uint64_t reported = 0; // losses next() has reported
         FrameStats stats;
     };
-    Channel& channel(Side side) { return side == Side::Left ? left_ : right_; }
-    const Channel& channel(Side side) const { return side == Side::Left ? left_ : right_; }
-    void capture(Side side, std::stop_token stop);
+    Channel& channel(core::Side side) { return side == core::Side::Left ? left_ : right_; }
+    const Channel& channel(core::Side side) const {
+        return side == core::Side::Left ? left_ : right_;
+    }
+    void capture(core::Side side, std::stop_token stop);
     std::optional<StereoError> lossToReport(bool all);
 
     StereoSettings settings_;

@@ -13,7 +13,7 @@
 #include <sys/mman.h>
 #include <time.h>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 #include "drivers/camera/mjpeg_decoder.h"
 #include "drivers/camera/v4l2_device.h"
 #include "drivers/sys/unique_fd.h"
@@ -21,10 +21,8 @@
 namespace rangefinder::drivers {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 std::shared_ptr<spdlog::logger> logger() {
-    return log::get("Camera");
+    return log::get(log::Category::Camera);
 }
 
 // errno values that mean the device has gone (unplugged, driver unloaded, stream dead).
@@ -108,12 +106,6 @@ v4l2_buffer mmapBuffer(std::uint32_t index) {
     buf.memory = V4L2_MEMORY_MMAP;
     buf.index = index;
     return buf;
-}
-
-std::chrono::nanoseconds monotonicNow() {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec);
 }
 
 } // namespace
@@ -459,21 +451,22 @@ tl::expected<std::unique_ptr<V4l2Camera::Session>, FrameError> V4l2Camera::openS
 }
 
 tl::expected<Frame, FrameError> V4l2Camera::next(std::chrono::milliseconds timeout) {
-    const auto deadline = Clock::now() + timeout;
+    const auto deadline = core::monotonicNow() + timeout;
     if (auto e = reopen_.ready(deadline, settings_.device, [this] { return open(); }))
         return tl::unexpected(*e);
     return dequeue(deadline);
 }
 
-tl::expected<Frame, FrameError> V4l2Camera::dequeue(Clock::time_point deadline) {
+tl::expected<Frame, FrameError> V4l2Camera::dequeue(core::Time deadline) {
     Session& s = *session_;
     for (;;) {
-        const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now());
+        const auto left =
+            std::chrono::ceil<std::chrono::milliseconds>(deadline - core::monotonicNow());
         pollfd pfd{s.fd.get(), POLLIN, 0};
         const int n = sys_.poll(&pfd, 1, static_cast<int>(std::max<std::int64_t>(0, left.count())));
         if (n < 0) {
             const int err = errno;
-            if (err == EINTR && Clock::now() < deadline)
+            if (err == EINTR && core::monotonicNow() < deadline)
                 continue;
             if (err == EINTR)
                 break;
@@ -492,7 +485,7 @@ tl::expected<Frame, FrameError> V4l2Camera::dequeue(Clock::time_point deadline) 
         v4l2_buffer buf = mmapBuffer(0);
         if (auto r = s.ioctl(VIDIOC_DQBUF, &buf, "VIDIOC_DQBUF"); !r) {
             if (r.error().err == EAGAIN) {
-                if (Clock::now() < deadline)
+                if (core::monotonicNow() < deadline)
                     continue; // woken without a buffer; wait again
                 break;
             }
@@ -518,7 +511,7 @@ tl::expected<Frame, FrameError> V4l2Camera::dequeue(Clock::time_point deadline) 
                                "at dequeue",
                                s.node);
             s.info.monotonicTimestamps = false;
-            frame.time = monotonicNow();
+            frame.time = core::monotonicNow();
         }
 
         const MappedBuffer& mapped = s.buffers[buf.index];
@@ -531,7 +524,7 @@ tl::expected<Frame, FrameError> V4l2Camera::dequeue(Clock::time_point deadline) 
                 s.decoder.decode(std::span(mapped.data(), used), s.info.width, s.info.height);
             if (bgr) {
                 frame.image = std::move(*bgr);
-                frame.format = PixelFormat::Bgr;
+                frame.format = core::PixelFormat::Bgr;
             } else {
                 corrupt = bgr.error();
             }
@@ -547,7 +540,7 @@ tl::expected<Frame, FrameError> V4l2Camera::dequeue(Clock::time_point deadline) 
                 frame.image.create(s.info.height, s.info.width, CV_8UC2);
                 for (int y = 0; y < s.info.height; ++y)
                     std::memcpy(frame.image.ptr(y), mapped.data() + y * s.info.bytesPerLine, row);
-                frame.format = PixelFormat::Yuyv;
+                frame.format = core::PixelFormat::Yuyv;
             }
         }
 
@@ -556,7 +549,7 @@ tl::expected<Frame, FrameError> V4l2Camera::dequeue(Clock::time_point deadline) 
         if (!corrupt.empty()) {
             ++stats_.corrupt;
             logger()->debug("{}: frame {} dropped: {}", s.node, buf.sequence, corrupt);
-            if (Clock::now() < deadline)
+            if (core::monotonicNow() < deadline)
                 continue;
             break;
         }

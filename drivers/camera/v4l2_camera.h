@@ -89,7 +89,7 @@ private:
     struct Session;
 
     tl::expected<std::unique_ptr<Session>, FrameError> openSession();
-    tl::expected<Frame, FrameError> dequeue(std::chrono::steady_clock::time_point deadline);
+    tl::expected<Frame, FrameError> dequeue(core::Time deadline);
     FrameError lose(FrameError error);
 
     V4l2Settings settings_;

@@ -15,7 +15,7 @@ void Debouncer::reset(bool active, std::chrono::nanoseconds now) {
     burstStart_.reset();
 }
 
-void Debouncer::edge(const LineEdge& edge, std::vector<ButtonEvent>& out) {
+void Debouncer::edge(const LineEdge& edge, std::vector<core::ButtonEvent>& out) {
     const std::chrono::nanoseconds t = std::max(edge.time, lastEdge_);
     settle(t, out);
     raw_ = edge.active;
@@ -25,12 +25,12 @@ void Debouncer::edge(const LineEdge& edge, std::vector<ButtonEvent>& out) {
     settle(t, out); // a zero window accepts at once
 }
 
-void Debouncer::settle(std::chrono::nanoseconds now, std::vector<ButtonEvent>& out) {
+void Debouncer::settle(std::chrono::nanoseconds now, std::vector<core::ButtonEvent>& out) {
     if (!burstStart_ || now - lastEdge_ < window_)
         return;
     if (raw_ != stable_) {
         stable_ = raw_;
-        out.push_back({stable_ ? Edge::Pressed : Edge::Released, *burstStart_});
+        out.push_back({stable_ ? core::Edge::Pressed : core::Edge::Released, *burstStart_});
     }
     burstStart_.reset();
 }

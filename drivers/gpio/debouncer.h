@@ -33,11 +33,11 @@ public:
     // Feeds one raw edge. An edge repeating the current level (the kernel read the level
     // late, so a pulse was missed) counts as a bounce. Timestamps going backwards are
     // clamped to the last one seen.
-    void edge(const LineEdge& edge, std::vector<ButtonEvent>& out);
+    void edge(const LineEdge& edge, std::vector<core::ButtonEvent>& out);
 
     // Lets time pass up to `now` (the same clock as the edges): emits the pending edge
     // whose level has now held for the window.
-    void settle(std::chrono::nanoseconds now, std::vector<ButtonEvent>& out);
+    void settle(std::chrono::nanoseconds now, std::vector<core::ButtonEvent>& out);
 
     // When settle() should next be called to emit a pending edge; empty when none pends.
     std::optional<std::chrono::nanoseconds> deadline() const;

@@ -6,7 +6,8 @@
 
 namespace rangefinder::drivers {
 
-std::array<ButtonEvent, 2> SyntheticPress::next(PressKind kind, std::chrono::nanoseconds now) {
+std::array<core::ButtonEvent, 2> SyntheticPress::next(PressKind kind,
+                                                      std::chrono::nanoseconds now) {
     const std::chrono::nanoseconds duration =
         kind == PressKind::Long ? kLongPressDuration : kShortPressDuration;
     // Two presses reported closer together than one duration: the second starts right
@@ -16,12 +17,8 @@ std::array<ButtonEvent, 2> SyntheticPress::next(PressKind kind, std::chrono::nan
             ? now - duration
             : std::max(now - duration, last_ + std::chrono::microseconds(1));
     last_ = pressed + duration;
-    return {ButtonEvent{Edge::Pressed, pressed}, ButtonEvent{Edge::Released, last_}};
-}
-
-std::chrono::nanoseconds monotonicNow() {
-    // steady_clock is CLOCK_MONOTONIC on Linux (libstdc++).
-    return std::chrono::steady_clock::now().time_since_epoch();
+    return {core::ButtonEvent{core::Edge::Pressed, pressed},
+            core::ButtonEvent{core::Edge::Released, last_}};
 }
 
 } // namespace rangefinder::drivers

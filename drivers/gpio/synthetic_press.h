@@ -21,13 +21,10 @@ inline constexpr std::chrono::milliseconds kLongPressDuration{1500};
 // Pressed one duration earlier. Edges never go back past the last pair reported.
 class SyntheticPress {
 public:
-    std::array<ButtonEvent, 2> next(PressKind kind, std::chrono::nanoseconds now);
+    std::array<core::ButtonEvent, 2> next(PressKind kind, std::chrono::nanoseconds now);
 
 private:
     std::chrono::nanoseconds last_{std::chrono::nanoseconds::min()};
 };
-
-// CLOCK_MONOTONIC now, the clock of the kernel's GPIO event timestamps.
-std::chrono::nanoseconds monotonicNow();
 
 } // namespace rangefinder::drivers

@@ -32,7 +32,7 @@ void BM_DetectYuyvFrame(benchmark::State& state) {
     const cv::Mat frame = test::toYuyv(scene());
     vision::TargetDetector detector;
     for (auto _ : state)
-        benchmark::DoNotOptimize(detector.detect(frame, vision::PixelFormat::Yuyv));
+        benchmark::DoNotOptimize(detector.detect(frame, core::PixelFormat::Yuyv));
 }
 BENCHMARK(BM_DetectYuyvFrame)->Unit(benchmark::kMillisecond);
 
@@ -56,8 +56,8 @@ void BM_TenPairsFromFrames(benchmark::State& state) {
     for (auto _ : state) {
         std::vector<ranging::PairReading> pairs;
         for (int i = 0; i < 10; ++i)
-            pairs.push_back(ranging::measurePair(left.detect(frame, vision::PixelFormat::Yuyv),
-                                                 right.detect(frame, vision::PixelFormat::Yuyv),
+            pairs.push_back(ranging::measurePair(left.detect(frame, core::PixelFormat::Yuyv),
+                                                 right.detect(frame, core::PixelFormat::Yuyv),
                                                  model));
         benchmark::DoNotOptimize(ranging::combine(pairs, model));
     }

@@ -4,7 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 #include "drivers/camera/frame_convert.h"
 #include "drivers/camera/mjpeg_decoder.h"
 #include "drivers/camera/v4l2_camera.h"
@@ -12,6 +12,8 @@
 
 namespace rangefinder::drivers {
 namespace {
+
+using core::PixelFormat;
 
 using namespace std::chrono_literals;
 

@@ -8,7 +8,7 @@ namespace rangefinder::ui {
 namespace {
 
 using namespace std::chrono_literals;
-using Time = GestureRecognizer::Time;
+using core::Time;
 
 TEST(APress, ReleasedQuicklyIsShort) {
     GestureRecognizer g;

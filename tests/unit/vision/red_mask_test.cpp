@@ -12,6 +12,8 @@
 namespace rangefinder::vision {
 namespace {
 
+using core::PixelFormat;
+
 // One pixel of the given HSV colour, through the BGR a camera would deliver.
 bool isRed(int h, int s, int v, const RedThreshold& red = {}) {
     cv::Mat hsvPixel(1, 1, CV_8UC3, cv::Scalar(h, s, v)), bgr, hsv, mask, scratch;

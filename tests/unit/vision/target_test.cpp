@@ -13,6 +13,8 @@
 namespace rangefinder::vision {
 namespace {
 
+using core::PixelFormat;
+
 using test::drawDisc;
 using test::paper;
 

@@ -7,6 +7,8 @@
 namespace rangefinder::drivers {
 namespace {
 
+using core::PixelFormat;
+
 TEST(ToBgr, HandsBackABgrFramesOwnPixels) {
     Frame f;
     f.image = cv::Mat(4, 4, CV_8UC3, cv::Scalar(1, 2, 3));

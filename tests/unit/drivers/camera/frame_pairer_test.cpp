@@ -7,6 +7,8 @@
 namespace rangefinder::drivers {
 namespace {
 
+using core::Side;
+
 using namespace std::chrono_literals;
 
 Frame at(std::chrono::microseconds t, std::uint32_t sequence = 0) {

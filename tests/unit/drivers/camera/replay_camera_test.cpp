@@ -14,6 +14,9 @@
 namespace rangefinder::drivers {
 namespace {
 
+using core::PixelFormat;
+using core::Side;
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using namespace std::chrono_literals;

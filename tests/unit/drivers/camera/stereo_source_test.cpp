@@ -17,6 +17,8 @@
 namespace rangefinder::drivers {
 namespace {
 
+using core::Side;
+
 using ::testing::HasSubstr;
 using namespace std::chrono_literals;
 

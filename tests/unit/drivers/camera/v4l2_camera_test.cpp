@@ -9,12 +9,14 @@
 #include <spdlog/sinks/ringbuffer_sink.h>
 #include <time.h>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 #include "drivers/camera/v4l2_camera.h"
 #include "fake_v4l2.h"
 
 namespace rangefinder::drivers {
 namespace {
+
+using core::PixelFormat;
 
 using testing::FakeDevice;
 using testing::FakeV4l2;
@@ -521,9 +523,9 @@ TEST_F(AnUnpluggedCamera, RecoversWhenTheDeviceComesBack) {
 // What the Camera category logs while it lives.
 class CameraLog {
 public:
-    CameraLog() { log::get("Camera")->sinks().push_back(sink_); }
+    CameraLog() { log::get(log::Category::Camera)->sinks().push_back(sink_); }
     ~CameraLog() {
-        auto& sinks = log::get("Camera")->sinks();
+        auto& sinks = log::get(log::Category::Camera)->sinks();
         sinks.erase(std::remove(sinks.begin(), sinks.end(), sink_), sinks.end());
     }
     std::vector<std::string> containing(const std::string& text) const {

@@ -10,6 +10,9 @@
 namespace rangefinder::drivers {
 namespace {
 
+using core::ButtonEvent;
+using core::Edge;
+
 using namespace std::chrono_literals;
 using testing::ElementsAre;
 using testing::IsEmpty;

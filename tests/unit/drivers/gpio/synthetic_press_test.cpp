@@ -7,6 +7,9 @@
 namespace rangefinder::drivers {
 namespace {
 
+using core::Edge;
+using core::monotonicNow;
+
 using namespace std::chrono_literals;
 
 TEST(ASyntheticPress, EndsNowAndStartsOneTapEarlier) {

@@ -4,7 +4,7 @@
 
 #include <string_view>
 
-namespace rangefinder::drivers {
+namespace rangefinder::core {
 
 enum class Side { Left, Right };
 
@@ -12,4 +12,9 @@ constexpr std::string_view toString(Side side) {
     return side == Side::Left ? "left" : "right";
 }
 
-} // namespace rangefinder::drivers
+// 0 for the left camera, 1 for the right one: the index of per-side arrays.
+constexpr int indexOf(Side side) {
+    return side == Side::Left ? 0 : 1;
+}
+
+} // namespace rangefinder::core

@@ -4,5 +4,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 
 add_library(rangefinder_log log.cpp)
-target_include_directories(rangefinder_log PUBLIC ${PROJECT_SOURCE_DIR})
+rangefinder_expose(rangefinder_log)
 target_link_libraries(rangefinder_log PUBLIC spdlog::spdlog PRIVATE PkgConfig::SYSTEMD)

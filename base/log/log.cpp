@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Category loggers over spdlog: one shared sink, per-category levels, stderr or journald.
-#include "app/log/log.h"
+#include "base/log/log.h"
 
 #include <mutex>
 
@@ -40,36 +40,78 @@ bool isLevel(std::string_view word) {
     return spdlog::level::from_str(std::string(word)) != spdlog::level::off || word == "off";
 }
 
+bool isCategory(std::string_view word) {
+    for (const Category c : kCategories)
+        if (name(c) == word)
+            return true;
+    return false;
+}
+
+std::string categoryList() {
+    std::string list;
+    for (const Category c : kCategories)
+        list += (list.empty() ? "" : ", ") + std::string(name(c));
+    return list;
+}
+
+// What is wrong with one comma-separated item: "level" or "Category=level".
+std::optional<std::string> itemError(std::string_view item) {
+    const auto eq = item.find('=');
+    const std::string_view level = eq == std::string_view::npos ? item : item.substr(eq + 1);
+    if (item.empty() || eq == 0 || !isLevel(level))
+        return "is not a level spec like \"info\" or \"warn,Camera=debug\"";
+    if (eq != std::string_view::npos && !isCategory(item.substr(0, eq)))
+        return "names the unknown category \"" + std::string(item.substr(0, eq)) + "\" (" +
+               categoryList() + ")";
+    return std::nullopt;
+}
+
 } // namespace
 
-bool validLevels(std::string_view levels) {
+std::string_view name(Category category) {
+    switch (category) {
+    case Category::Camera:
+        return "Camera";
+    case Category::Button:
+        return "Button";
+    case Category::Lcd:
+        return "Lcd";
+    case Category::Ranging:
+        return "Ranging";
+    case Category::Appliance:
+        return "Appliance";
+    case Category::History:
+        return "History";
+    }
+    return "?";
+}
+
+std::optional<std::string> levelsError(std::string_view levels) {
     std::string_view rest = levels;
     while (!rest.empty()) {
         const auto comma = rest.find(',');
-        std::string_view item = rest.substr(0, comma);
+        if (auto why = itemError(rest.substr(0, comma)))
+            return why;
         rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
-        if (item.empty())
-            return false;
-        const auto eq = item.find('=');
-        std::string_view level = eq == std::string_view::npos ? item : item.substr(eq + 1);
-        if (eq == 0 || !isLevel(level))
-            return false;
+        if (comma != std::string_view::npos && rest.empty())
+            return itemError(rest);
     }
-    return true;
+    return std::nullopt;
 }
 
-std::shared_ptr<spdlog::logger> get(const std::string& category) {
+std::shared_ptr<spdlog::logger> get(Category category) {
+    const std::string label(name(category));
     std::lock_guard lock(gMutex);
-    if (auto existing = spdlog::get(category))
+    if (auto existing = spdlog::get(label))
         return existing;
-    auto logger = std::make_shared<spdlog::logger>(category, currentSink());
+    auto logger = std::make_shared<spdlog::logger>(label, currentSink());
     // initialize_logger registers the logger and applies the levels loaded for its name.
     spdlog::initialize_logger(logger);
     return logger;
 }
 
 bool configure(Sink sink, std::string_view levels) {
-    if (!validLevels(levels))
+    if (levelsError(levels))
         return false;
     std::lock_guard lock(gMutex);
     gSink = makeSink(sink);
