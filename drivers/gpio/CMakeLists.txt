@@ -7,7 +7,7 @@ find_package(tl-expected REQUIRED)
 add_library(rangefinder_gpio
     control_socket.cpp debouncer.cpp gpio_button.cpp gpiod_line.cpp keyboard_button.cpp
     poller.cpp socket_button.cpp synthetic_press.cpp)
-target_include_directories(rangefinder_gpio PUBLIC ${PROJECT_SOURCE_DIR})
+rangefinder_expose(rangefinder_gpio)
 target_link_libraries(rangefinder_gpio
-    PUBLIC rangefinder_sys tl::expected
+    PUBLIC rangefinder_core rangefinder_sys tl::expected
     PRIVATE rangefinder_log PkgConfig::GPIOD)

@@ -8,14 +8,10 @@
 
 #include <tl/expected.hpp>
 
+#include "base/core/button_event.h"
+#include "drivers/sys/device_error.h"
+
 namespace rangefinder::drivers {
-
-enum class Edge { Pressed, Released };
-
-struct ButtonEvent {
-    Edge edge = Edge::Pressed;
-    std::chrono::nanoseconds time; // CLOCK_MONOTONIC (the kernel's timestamp for GPIO)
-};
 
 // One source of trigger edges: the GPIO line, a key in the terminal, or the control socket.
 // What a press means (short, long, very long) is decided in ui/, from these edges.
@@ -26,14 +22,16 @@ public:
     virtual std::string name() const = 0;
 
     // Requests the line (or opens the terminal / socket). The constructor touches nothing.
-    virtual tl::expected<void, std::string> open() = 0;
+    // The error's kind says what to do: Missing (the settings name no such line, chip or
+    // folder), Denied (a group), Busy (another program holds it), ...
+    [[nodiscard]] virtual tl::expected<void, DeviceError> open() = 0;
 
     // A descriptor that becomes readable when edges may be pending, for the daemon's
     // event loop; -1 when not open.
     virtual int fd() const = 0;
 
     // The debounced edges that have arrived, oldest first, without blocking.
-    virtual tl::expected<std::vector<ButtonEvent>, std::string> read() = 0;
+    [[nodiscard]] virtual tl::expected<std::vector<core::ButtonEvent>, DeviceError> read() = 0;
 };
 
 } // namespace rangefinder::drivers

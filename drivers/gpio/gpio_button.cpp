@@ -2,7 +2,7 @@
 // GpioButton: drains the line's edges through the Debouncer and keeps the settle timer armed.
 #include "drivers/gpio/gpio_button.h"
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 #include "drivers/gpio/synthetic_press.h"
 
 namespace rangefinder::drivers {
@@ -17,11 +17,12 @@ std::string GpioButton::name() const {
     return "gpio " + line_->name();
 }
 
-tl::expected<void, std::string> GpioButton::open() {
+tl::expected<void, DeviceError> GpioButton::open() {
     open_ = false;
-    auto fail = [this](const std::string& what) -> tl::expected<void, std::string> {
-        log::get("Button")->error("{}: {}", name(), what);
-        return tl::unexpected(name() + ": " + what);
+    auto fail = [this](DeviceError e) -> tl::expected<void, DeviceError> {
+        e.message = name() + ": " + e.message;
+        log::get(log::Category::Button)->error("{}", e.message);
+        return tl::unexpected(std::move(e));
     };
     if (auto r = line_->open(); !r)
         return fail(r.error());
@@ -36,11 +37,11 @@ tl::expected<void, std::string> GpioButton::open() {
     const auto level = line_->active();
     if (!level)
         return fail(level.error());
-    debouncer_.reset(*level, monotonicNow());
+    debouncer_.reset(*level, core::monotonicNow());
     open_ = true;
-    log::get("Button")->info("{}: ready, debounce {} ms, {}", name(),
-                             std::chrono::duration<double, std::milli>(debouncer_.window()).count(),
-                             *level ? "pressed" : "released");
+    log::get(log::Category::Button)
+        ->info("{}: ready, debounce {} ms, {}", name(), core::inMilliseconds(debouncer_.window()),
+               *level ? "pressed" : "released");
     return {};
 }
 
@@ -48,19 +49,19 @@ int GpioButton::fd() const {
     return open_ ? poller_.fd() : -1;
 }
 
-tl::expected<std::vector<ButtonEvent>, std::string> GpioButton::read() {
+tl::expected<std::vector<core::ButtonEvent>, DeviceError> GpioButton::read() {
     if (!open_)
-        return tl::unexpected(name() + ": not open");
+        return tl::unexpected(DeviceError{DeviceError::Kind::Failed, 0, name() + ": not open"});
     // Time is taken before draining, so an edge queued meanwhile cannot be overtaken by a
     // level accepted as stable.
-    const std::chrono::nanoseconds now = monotonicNow();
+    const std::chrono::nanoseconds now = core::monotonicNow();
     timer_.consume();
     const auto edges = line_->read();
     if (!edges) {
-        log::get("Button")->warn("{}", edges.error());
+        log::get(log::Category::Button)->warn("{}", edges.error().message);
         return tl::unexpected(edges.error());
     }
-    std::vector<ButtonEvent> out;
+    std::vector<core::ButtonEvent> out;
     for (const LineEdge& e : *edges)
         debouncer_.edge(e, out);
     debouncer_.settle(now, out);
@@ -69,8 +70,8 @@ tl::expected<std::vector<ButtonEvent>, std::string> GpioButton::read() {
     else
         timer_.disarm();
     if (!edges->empty())
-        log::get("Button")->trace("{}: {} raw edges -> {} debounced", name(), edges->size(),
-                                  out.size());
+        log::get(log::Category::Button)
+            ->trace("{}: {} raw edges -> {} debounced", name(), edges->size(), out.size());
     return out;
 }
 

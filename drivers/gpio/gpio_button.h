@@ -29,9 +29,9 @@ public:
     GpioButton(std::unique_ptr<LineSource> line, std::chrono::nanoseconds debounce);
 
     std::string name() const override;
-    tl::expected<void, std::string> open() override;
+    tl::expected<void, DeviceError> open() override;
     int fd() const override;
-    tl::expected<std::vector<ButtonEvent>, std::string> read() override;
+    tl::expected<std::vector<core::ButtonEvent>, DeviceError> read() override;
 
     bool pressed() const { return debouncer_.pressed(); }
 

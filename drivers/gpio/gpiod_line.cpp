@@ -62,7 +62,18 @@ std::bitset<32> requestFlags(const GpioLineConfig& c) {
     return flags;
 }
 
+// libgpiod's C++ bindings throw std::system_error with the errno of the failed call.
+DeviceError fromException(const std::exception& e, const std::string& doing) {
+    const auto* system = dynamic_cast<const std::system_error*>(&e);
+    const int errnum = system ? system->code().value() : 0;
+    return deviceError(errnum, doing + e.what());
+}
+
 } // namespace
+
+DeviceError GpiodLine::notOpen() const {
+    return {DeviceError::Kind::Failed, 0, name_ + ": not open"};
+}
 
 GpiodLine::GpiodLine(GpioLineConfig config)
     : config_(std::move(config)),
@@ -74,40 +85,47 @@ std::string GpiodLine::name() const {
     return name_;
 }
 
-tl::expected<void, std::string> GpiodLine::open() {
+tl::expected<void, DeviceError> GpiodLine::open() {
     handles_.reset();
     auto h = std::make_unique<Handles>();
     try {
         if (config_.chip.empty() && !isNumber(config_.line)) {
             h->line = gpiod::find_line(config_.line);
             if (!h->line)
-                return tl::unexpected("no GPIO line named '" + config_.line + "' on any chip");
+                return tl::unexpected(
+                    DeviceError{DeviceError::Kind::Missing, 0,
+                                "no GPIO line named '" + config_.line + "' on any chip"});
             h->chip = h->line.get_chip();
         } else {
             h->chip = config_.chip.empty() ? openPiHeaderChip() : gpiod::chip(config_.chip);
             if (isNumber(config_.line)) {
                 const unsigned long offset = std::stoul(config_.line);
                 if (offset >= h->chip.num_lines())
-                    return tl::unexpected(h->chip.name() + " has " +
-                                          std::to_string(h->chip.num_lines()) +
-                                          " lines, no offset " + config_.line);
+                    return tl::unexpected(DeviceError{DeviceError::Kind::Invalid, 0,
+                                                      h->chip.name() + " has " +
+                                                          std::to_string(h->chip.num_lines()) +
+                                                          " lines, no offset " + config_.line});
                 h->line = h->chip.get_line(static_cast<unsigned>(offset));
             } else {
                 h->line = h->chip.find_line(config_.line);
                 if (!h->line)
-                    return tl::unexpected("no GPIO line named '" + config_.line + "' on " +
-                                          h->chip.name() + " (" + h->chip.label() + ")");
+                    return tl::unexpected(DeviceError{DeviceError::Kind::Missing, 0,
+                                                      "no GPIO line named '" + config_.line +
+                                                          "' on " + h->chip.name() + " (" +
+                                                          h->chip.label() + ")"});
             }
         }
         name_ = h->chip.name() + ":" + std::to_string(h->line.offset());
         if (!h->line.name().empty())
             name_ += " (" + h->line.name() + ")";
         if (h->line.is_used())
-            return tl::unexpected(name_ + " is in use by '" + h->line.consumer() + "'");
+            return tl::unexpected(
+                DeviceError{DeviceError::Kind::Busy, EBUSY,
+                            name_ + " is in use by '" + h->line.consumer() + "'"});
         h->line.request(
             {config_.consumer, gpiod::line_request::EVENT_BOTH_EDGES, requestFlags(config_)});
     } catch (const std::exception& e) {
-        return tl::unexpected(name_ + ": " + e.what());
+        return tl::unexpected(fromException(e, name_ + ": "));
     }
     handles_ = std::move(h);
     return {};
@@ -123,19 +141,19 @@ int GpiodLine::fd() const {
     }
 }
 
-tl::expected<bool, std::string> GpiodLine::active() {
+tl::expected<bool, DeviceError> GpiodLine::active() {
     if (!handles_)
-        return tl::unexpected(name_ + ": not open");
+        return tl::unexpected(notOpen());
     try {
         return handles_->line.get_value() != 0;
     } catch (const std::exception& e) {
-        return tl::unexpected(name_ + ": reading the level: " + e.what());
+        return tl::unexpected(fromException(e, name_ + ": reading the level: "));
     }
 }
 
-tl::expected<std::vector<LineEdge>, std::string> GpiodLine::read() {
+tl::expected<std::vector<LineEdge>, DeviceError> GpiodLine::read() {
     if (!handles_)
-        return tl::unexpected(name_ + ": not open");
+        return tl::unexpected(notOpen());
     std::vector<LineEdge> edges;
     try {
         // event_read blocks on an empty queue, so wait with a zero timeout first; bounded,
@@ -147,7 +165,7 @@ tl::expected<std::vector<LineEdge>, std::string> GpiodLine::read() {
                 edges.push_back({e.event_type == gpiod::line_event::RISING_EDGE, e.timestamp});
         }
     } catch (const std::exception& e) {
-        return tl::unexpected(name_ + ": reading events: " + e.what());
+        return tl::unexpected(fromException(e, name_ + ": reading events: "));
     }
     return edges;
 }

@@ -32,12 +32,13 @@ public:
     ~GpiodLine() override;
 
     std::string name() const override;
-    tl::expected<void, std::string> open() override;
+    tl::expected<void, DeviceError> open() override;
     int fd() const override;
-    tl::expected<bool, std::string> active() override;
-    tl::expected<std::vector<LineEdge>, std::string> read() override;
+    tl::expected<bool, DeviceError> active() override;
+    tl::expected<std::vector<LineEdge>, DeviceError> read() override;
 
 private:
+    DeviceError notOpen() const;
     struct Handles;
     GpioLineConfig config_;
     std::string name_;

@@ -9,7 +9,7 @@
 
 #include <poll.h>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 
 namespace rangefinder::drivers {
 
@@ -25,13 +25,15 @@ void KeyboardButton::restore() {
     raw_ = false;
 }
 
-tl::expected<void, std::string> KeyboardButton::open() {
+tl::expected<void, DeviceError> KeyboardButton::open() {
     restore();
     if (!::isatty(config_.fd))
-        return tl::unexpected(std::string("keyboard button: fd ") + std::to_string(config_.fd) +
-                              " is not a terminal");
+        return tl::unexpected(DeviceError{DeviceError::Kind::Invalid, ENOTTY,
+                                          "keyboard button: fd " + std::to_string(config_.fd) +
+                                              " is not a terminal"});
     if (::tcgetattr(config_.fd, &saved_) != 0)
-        return tl::unexpected(std::string("keyboard button: tcgetattr: ") + std::strerror(errno));
+        return tl::unexpected(
+            deviceError(errno, std::string("keyboard button: tcgetattr: ") + std::strerror(errno)));
     termios raw = saved_;
     raw.c_lflag &= ~static_cast<tcflag_t>(ICANON | ECHO);
     // read() returns at once with what is there, so the fd itself stays blocking (it is
@@ -39,28 +41,32 @@ tl::expected<void, std::string> KeyboardButton::open() {
     raw.c_cc[VMIN] = 0;
     raw.c_cc[VTIME] = 0;
     if (::tcsetattr(config_.fd, TCSANOW, &raw) != 0)
-        return tl::unexpected(std::string("keyboard button: tcsetattr: ") + std::strerror(errno));
+        return tl::unexpected(
+            deviceError(errno, std::string("keyboard button: tcsetattr: ") + std::strerror(errno)));
     raw_ = true;
-    log::get("Button")->info("keyboard: space or Enter presses, 'l' presses long");
+    log::get(log::Category::Button)->info("keyboard: space or Enter presses, 'l' presses long");
     return {};
 }
 
-tl::expected<std::vector<ButtonEvent>, std::string> KeyboardButton::read() {
+tl::expected<std::vector<core::ButtonEvent>, DeviceError> KeyboardButton::read() {
     if (!raw_)
-        return tl::unexpected(std::string("keyboard button: not open"));
-    std::vector<ButtonEvent> out;
+        return tl::unexpected(
+            DeviceError{DeviceError::Kind::Failed, 0, "keyboard button: not open"});
+    std::vector<core::ButtonEvent> out;
     while (true) {
         pollfd p{config_.fd, POLLIN, 0};
         if (::poll(&p, 1, 0) <= 0)
             break;
         if (p.revents & (POLLHUP | POLLERR | POLLNVAL))
-            return tl::unexpected(std::string("keyboard button: the terminal hung up"));
+            return tl::unexpected(
+                DeviceError{DeviceError::Kind::Gone, 0, "keyboard button: the terminal hung up"});
         std::array<char, 64> keys{};
         const ssize_t n = ::read(config_.fd, keys.data(), keys.size());
         if (n < 0 && errno == EINTR)
             continue;
         if (n < 0)
-            return tl::unexpected(std::string("keyboard button: read: ") + std::strerror(errno));
+            return tl::unexpected(
+                deviceError(errno, std::string("keyboard button: read: ") + std::strerror(errno)));
         if (n == 0)
             break;
         for (ssize_t i = 0; i < n; ++i) {
@@ -71,7 +77,7 @@ tl::expected<std::vector<ButtonEvent>, std::string> KeyboardButton::read() {
             else if (config_.longKeys.find(key) != std::string::npos)
                 kind = PressKind::Long;
             if (kind) {
-                const auto edges = press_.next(*kind, monotonicNow());
+                const auto edges = press_.next(*kind, core::monotonicNow());
                 out.insert(out.end(), edges.begin(), edges.end());
             }
         }

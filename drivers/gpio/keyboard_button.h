@@ -30,9 +30,9 @@ public:
     KeyboardButton& operator=(const KeyboardButton&) = delete;
 
     std::string name() const override { return "keyboard"; }
-    tl::expected<void, std::string> open() override;
+    tl::expected<void, DeviceError> open() override;
     int fd() const override { return raw_ ? config_.fd : -1; }
-    tl::expected<std::vector<ButtonEvent>, std::string> read() override;
+    tl::expected<std::vector<core::ButtonEvent>, DeviceError> read() override;
 
 private:
     void restore();

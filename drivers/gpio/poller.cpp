@@ -13,20 +13,22 @@
 
 namespace rangefinder::drivers {
 
-tl::expected<void, std::string> Poller::open() {
+tl::expected<void, DeviceError> Poller::open() {
     const int fd = ::epoll_create1(EPOLL_CLOEXEC);
     if (fd < 0)
-        return tl::unexpected(std::string("epoll_create1: ") + std::strerror(errno));
+        return tl::unexpected(
+            deviceError(errno, std::string("epoll_create1: ") + std::strerror(errno)));
     epoll_ = UniqueFd(Sys::real(), fd);
     return {};
 }
 
-tl::expected<void, std::string> Poller::add(int fd) {
+tl::expected<void, DeviceError> Poller::add(int fd) {
     epoll_event event{};
     event.events = EPOLLIN;
     event.data.fd = fd;
     if (::epoll_ctl(epoll_.get(), EPOLL_CTL_ADD, fd, &event) < 0)
-        return tl::unexpected(std::string("epoll_ctl: ") + std::strerror(errno));
+        return tl::unexpected(
+            deviceError(errno, std::string("epoll_ctl: ") + std::strerror(errno)));
     return {};
 }
 
@@ -35,10 +37,11 @@ void Poller::remove(int fd) {
         ::epoll_ctl(epoll_.get(), EPOLL_CTL_DEL, fd, nullptr);
 }
 
-tl::expected<void, std::string> DeadlineTimer::open() {
+tl::expected<void, DeviceError> DeadlineTimer::open() {
     const int fd = ::timerfd_create(CLOCK_MONOTONIC, TFD_NONBLOCK | TFD_CLOEXEC);
     if (fd < 0)
-        return tl::unexpected(std::string("timerfd_create: ") + std::strerror(errno));
+        return tl::unexpected(
+            deviceError(errno, std::string("timerfd_create: ") + std::strerror(errno)));
     timer_ = UniqueFd(Sys::real(), fd);
     return {};
 }

@@ -7,6 +7,7 @@
 
 #include <tl/expected.hpp>
 
+#include "drivers/sys/device_error.h"
 #include "drivers/sys/unique_fd.h"
 
 namespace rangefinder::drivers {
@@ -14,8 +15,8 @@ namespace rangefinder::drivers {
 // An epoll set (level-triggered, input only): its fd is readable while any member is.
 class Poller {
 public:
-    tl::expected<void, std::string> open();
-    tl::expected<void, std::string> add(int fd);
+    tl::expected<void, DeviceError> open();
+    tl::expected<void, DeviceError> add(int fd);
     void remove(int fd);
     int fd() const { return epoll_.get(); }
 
@@ -26,7 +27,7 @@ private:
 // A CLOCK_MONOTONIC timerfd armed at an absolute time; readable once that time has passed.
 class DeadlineTimer {
 public:
-    tl::expected<void, std::string> open();
+    tl::expected<void, DeviceError> open();
     void armAt(std::chrono::nanoseconds when);
     void disarm();
     // Clears an expiry so the fd stops being readable.

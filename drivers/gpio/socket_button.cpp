@@ -11,7 +11,7 @@
 #include <sys/un.h>
 #include <unistd.h>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 
 namespace rangefinder::drivers {
 namespace {
@@ -28,8 +28,8 @@ bool toAddress(const std::string& path, sockaddr_un& addr) {
     return true;
 }
 
-std::string errnoText(const std::string& what) {
-    return what + ": " + std::strerror(errno);
+DeviceError errnoError(const std::string& what) {
+    return deviceError(errno, what + ": " + std::strerror(errno));
 }
 
 // Whether a daemon answers on an existing socket file (ECONNREFUSED = stale file).
@@ -66,42 +66,46 @@ void SocketButton::close() {
         ::unlink(config_.path.c_str());
 }
 
-tl::expected<void, std::string> SocketButton::open() {
+tl::expected<void, DeviceError> SocketButton::open() {
     close();
-    auto fail = [this](const std::string& what) -> tl::expected<void, std::string> {
-        log::get("Button")->error("{}: {}", name(), what);
-        return tl::unexpected(name() + ": " + what);
+    auto fail = [this](DeviceError e) -> tl::expected<void, DeviceError> {
+        e.message = name() + ": " + e.message;
+        log::get(log::Category::Button)->error("{}", e.message);
+        return tl::unexpected(std::move(e));
     };
     const std::string temporary = config_.path + "." + std::to_string(::getpid()) + ".new";
     sockaddr_un addr{};
     sockaddr_un tempAddr{};
     if (!toAddress(config_.path, addr) || !toAddress(temporary, tempAddr))
-        return fail("the path is empty or longer than a Unix socket address allows");
+        return fail({DeviceError::Kind::Invalid, ENAMETOOLONG,
+                     "the path is empty or longer than a Unix socket address allows"});
 
     struct stat st {};
     if (::lstat(config_.path.c_str(), &st) == 0) {
         if (!S_ISSOCK(st.st_mode))
-            return fail("exists and is not a socket; not replacing it");
+            return fail(
+                {DeviceError::Kind::Busy, EEXIST, "exists and is not a socket; not replacing it"});
         if (someoneListens(addr))
-            return fail("another daemon is already listening on it");
-        log::get("Button")->info("{}: replacing a stale socket file", name());
+            return fail(
+                {DeviceError::Kind::Busy, EADDRINUSE, "another daemon is already listening on it"});
+        log::get(log::Category::Button)->info("{}: replacing a stale socket file", name());
         ::unlink(config_.path.c_str());
     }
 
     UniqueFd sock(Sys::real(), ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_NONBLOCK | SOCK_CLOEXEC, 0));
     if (!sock)
-        return fail(errnoText("socket"));
+        return fail(errnoError("socket"));
     ::unlink(temporary.c_str());
     if (::bind(sock.get(), reinterpret_cast<const sockaddr*>(&tempAddr), sizeof tempAddr) != 0)
-        return fail(errnoText("bind " + temporary));
+        return fail(errnoError("bind " + temporary));
     if (::chmod(temporary.c_str(), config_.mode) != 0 ||
         ::rename(temporary.c_str(), config_.path.c_str()) != 0) {
-        const std::string why = errnoText("chmod/rename " + temporary);
+        const DeviceError why = errnoError("chmod/rename " + temporary);
         ::unlink(temporary.c_str());
         return fail(why);
     }
     if (::listen(sock.get(), 8) != 0 || ::lstat(config_.path.c_str(), &st) != 0) {
-        const std::string why = errnoText("listen");
+        const DeviceError why = errnoError("listen");
         ::unlink(config_.path.c_str());
         return fail(why);
     }
@@ -118,7 +122,7 @@ tl::expected<void, std::string> SocketButton::open() {
     }
     char mode[8];
     std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(config_.mode));
-    log::get("Button")->info("{}: listening (mode {})", name(), mode);
+    log::get(log::Category::Button)->info("{}: listening (mode {})", name(), mode);
     return {};
 }
 
@@ -127,7 +131,8 @@ void SocketButton::acceptAll(std::chrono::nanoseconds now) {
         const int fd = ::accept4(listen_.get(), nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
         if (fd < 0) {
             if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)
-                log::get("Button")->warn("{}: accept: {}", name(), std::strerror(errno));
+                log::get(log::Category::Button)
+                    ->warn("{}: accept: {}", name(), std::strerror(errno));
             if (errno != EINTR)
                 return;
             continue;
@@ -138,12 +143,12 @@ void SocketButton::acceptAll(std::chrono::nanoseconds now) {
         }
         clients_.push_back({UniqueFd(Sys::real(), fd), now});
         if (!poller_.add(fd))
-            log::get("Button")->warn("{}: cannot watch a client", name());
+            log::get(log::Category::Button)->warn("{}: cannot watch a client", name());
     }
 }
 
 bool SocketButton::serve(Client& client, std::chrono::nanoseconds now,
-                         std::vector<ButtonEvent>& out) {
+                         std::vector<core::ButtonEvent>& out) {
     std::array<char, 64> buffer{};
     const ssize_t n = ::recv(client.fd.get(), buffer.data(), buffer.size(), MSG_DONTWAIT);
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
@@ -157,22 +162,23 @@ bool SocketButton::serve(Client& client, std::chrono::nanoseconds now,
         const auto edges = press_.next(*kind, now);
         out.insert(out.end(), edges.begin(), edges.end());
         reply = kAck;
-        log::get("Button")->info("{}: {} press from {}", name(), requestFor(*kind),
-                                 peerOf(client.fd.get()));
+        log::get(log::Category::Button)
+            ->info("{}: {} press from {}", name(), requestFor(*kind), peerOf(client.fd.get()));
     } else {
         reply = "error unknown request (send 'press' or 'long')";
-        log::get("Button")->warn("{}: unknown request from {}", name(), peerOf(client.fd.get()));
+        log::get(log::Category::Button)
+            ->warn("{}: unknown request from {}", name(), peerOf(client.fd.get()));
     }
     ::send(client.fd.get(), reply.data(), reply.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
     return true;
 }
 
-tl::expected<std::vector<ButtonEvent>, std::string> SocketButton::read() {
+tl::expected<std::vector<core::ButtonEvent>, DeviceError> SocketButton::read() {
     if (!listen_)
-        return tl::unexpected(name() + ": not open");
-    const std::chrono::nanoseconds now = monotonicNow();
+        return tl::unexpected(DeviceError{DeviceError::Kind::Failed, 0, name() + ": not open"});
+    const std::chrono::nanoseconds now = core::monotonicNow();
     acceptAll(now);
-    std::vector<ButtonEvent> out;
+    std::vector<core::ButtonEvent> out;
     for (auto it = clients_.begin(); it != clients_.end();) {
         if (serve(*it, now, out)) {
             poller_.remove(it->fd.get());

@@ -32,9 +32,9 @@ public:
     ~SocketButton() override; // removes the socket file it created
 
     std::string name() const override { return "socket " + config_.path; }
-    tl::expected<void, std::string> open() override;
+    tl::expected<void, DeviceError> open() override;
     int fd() const override { return listen_ ? poller_.fd() : -1; }
-    tl::expected<std::vector<ButtonEvent>, std::string> read() override;
+    tl::expected<std::vector<core::ButtonEvent>, DeviceError> read() override;
 
 private:
     struct Client {
@@ -43,7 +43,7 @@ private:
     };
     void acceptAll(std::chrono::nanoseconds now);
     // True when the client is done with (served, gone or too slow).
-    bool serve(Client& client, std::chrono::nanoseconds now, std::vector<ButtonEvent>& out);
+    bool serve(Client& client, std::chrono::nanoseconds now, std::vector<core::ButtonEvent>& out);
     void close();
 
     SocketButtonConfig config_;

@@ -3,5 +3,5 @@
 find_package(tl-expected REQUIRED)
 
 add_library(rangefinder_lcd cells.cpp hd44780_lcd.cpp i2c_dev.cpp sleeper.cpp terminal_display.cpp)
-target_include_directories(rangefinder_lcd PUBLIC ${PROJECT_SOURCE_DIR})
+rangefinder_expose(rangefinder_lcd)
 target_link_libraries(rangefinder_lcd PUBLIC rangefinder_sys tl::expected PRIVATE rangefinder_log)

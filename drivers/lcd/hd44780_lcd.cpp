@@ -9,7 +9,7 @@
 
 #include <fcntl.h>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 #include "drivers/lcd/i2c_dev.h"
 
 namespace rangefinder::drivers {
@@ -80,19 +80,20 @@ std::string Hd44780Lcd::name() const {
     return "hd44780 " + config_.device + " " + address;
 }
 
-tl::expected<void, std::string> Hd44780Lcd::open() {
+tl::expected<void, DeviceError> Hd44780Lcd::open() {
     opened_ = true;
     ready_ = false;
     auto r = begin();
     if (r) {
-        log::get("Lcd")->info("{}: {}x{} ready", name(), config_.columns, config_.rows);
+        log::get(log::Category::Lcd)
+            ->info("{}: {}x{} ready", name(), config_.columns, config_.rows);
         recovered();
     }
     end();
     return r;
 }
 
-tl::expected<void, std::string> Hd44780Lcd::show(const std::vector<std::string>& lines) {
+tl::expected<void, DeviceError> Hd44780Lcd::show(const std::vector<std::string>& lines) {
     opened_ = true;
     if (auto r = begin(); !r)
         return r;
@@ -121,11 +122,13 @@ tl::expected<void, std::string> Hd44780Lcd::show(const std::vector<std::string>&
     return {};
 }
 
-tl::expected<void, std::string> Hd44780Lcd::defineGlyph(int slot,
+tl::expected<void, DeviceError> Hd44780Lcd::defineGlyph(int slot,
                                                         const std::array<std::uint8_t, 8>& rows,
                                                         std::string_view fallback) {
     if (slot < 0 || slot > 7)
-        return tl::unexpected(name() + ": glyph slot " + std::to_string(slot) + " is not 0-7");
+        return tl::unexpected(
+            DeviceError{DeviceError::Kind::Invalid, EINVAL,
+                        name() + ": glyph slot " + std::to_string(slot) + " is not 0-7"});
     std::array<std::uint8_t, 8> masked{};
     for (std::size_t i = 0; i < rows.size(); ++i)
         masked[i] = rows[i] & 0x1F;
@@ -152,16 +155,17 @@ void Hd44780Lcd::setBacklight(bool on) {
     const std::uint8_t light = Pcf8574Pins::bit(config_.pins.backlight);
     const bool high = on != config_.pins.backlightActiveLow;
     if (!send(static_cast<std::uint8_t>(high ? (*lastPort_ | light) : (*lastPort_ & ~light)))) {
-        fail("switching the backlight", errno);
+        (void)fail("switching the backlight", errno); // logged; setBacklight reports nothing
         return;
     }
     recovered();
     end();
 }
 
-tl::expected<void, std::string> Hd44780Lcd::begin() {
+tl::expected<void, DeviceError> Hd44780Lcd::begin() {
     if (!configError_.empty())
-        return tl::unexpected(name() + ": " + configError_);
+        return tl::unexpected(
+            DeviceError{DeviceError::Kind::Invalid, EINVAL, name() + ": " + configError_});
     if (!bus_) {
         if (auto r = openBus(); !r)
             return r;
@@ -176,7 +180,7 @@ void Hd44780Lcd::end() {
         bus_.reset();
 }
 
-tl::expected<void, std::string> Hd44780Lcd::openBus() {
+tl::expected<void, DeviceError> Hd44780Lcd::openBus() {
     const int fd = sys_.open(config_.device.c_str(), O_RDWR);
     if (fd < 0)
         return fail("opening", errno);
@@ -295,7 +299,7 @@ std::uint8_t Hd44780Lcd::following(std::uint8_t at) const {
     return static_cast<std::uint8_t>(at == 0x27 ? 0x40 : at == 0x67 ? 0x00 : at + 1);
 }
 
-tl::unexpected<std::string> Hd44780Lcd::fail(const std::string& doing, int error) {
+tl::unexpected<DeviceError> Hd44780Lcd::fail(const std::string& doing, int error) {
     ready_ = false;
     lastPort_.reset();
     cursor_.reset();
@@ -306,15 +310,16 @@ tl::unexpected<std::string> Hd44780Lcd::fail(const std::string& doing, int error
         message += " (" + hint + ")";
     // The first failure of a run is a warning; repeats while it stays broken are debug.
     if (failStreak_++ == 0)
-        log::get("Lcd")->warn("{}; retrying at the next update", message);
+        log::get(log::Category::Lcd)->warn("{}; retrying at the next update", message);
     else
-        log::get("Lcd")->debug("{} (failure {} in a row)", message, failStreak_);
-    return tl::unexpected(message);
+        log::get(log::Category::Lcd)->debug("{} (failure {} in a row)", message, failStreak_);
+    return tl::unexpected(deviceError(error, message));
 }
 
 void Hd44780Lcd::recovered() {
     if (failStreak_ > 0)
-        log::get("Lcd")->info("{}: working again after {} failed attempts", name(), failStreak_);
+        log::get(log::Category::Lcd)
+            ->info("{}: working again after {} failed attempts", name(), failStreak_);
     failStreak_ = 0;
 }
 

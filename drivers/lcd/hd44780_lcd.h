@@ -53,9 +53,9 @@ public:
     int columns() const override { return config_.columns; }
     int rows() const override { return config_.rows; }
 
-    tl::expected<void, std::string> open() override;
-    tl::expected<void, std::string> show(const std::vector<std::string>& lines) override;
-    tl::expected<void, std::string> defineGlyph(int slot, const std::array<std::uint8_t, 8>& rows,
+    tl::expected<void, DeviceError> open() override;
+    tl::expected<void, DeviceError> show(const std::vector<std::string>& lines) override;
+    tl::expected<void, DeviceError> defineGlyph(int slot, const std::array<std::uint8_t, 8>& rows,
                                                 std::string_view fallback) override;
     // Applied at once when open; an I2C error is logged and the next show() re-initialises.
     void setBacklight(bool on) override;
@@ -63,9 +63,9 @@ public:
     const Stats& stats() const { return stats_; }
 
 private:
-    tl::expected<void, std::string> begin();
+    tl::expected<void, DeviceError> begin();
     void end();
-    tl::expected<void, std::string> openBus();
+    tl::expected<void, DeviceError> openBus();
     bool initialise();
     bool uploadGlyph(int slot);
     bool send(std::uint8_t port);
@@ -75,7 +75,7 @@ private:
     std::uint8_t port(std::uint8_t nibble, bool rs, bool en) const;
     std::uint8_t address(int row, int column) const;
     std::uint8_t following(std::uint8_t address) const;
-    tl::unexpected<std::string> fail(const std::string& doing, int error);
+    tl::unexpected<DeviceError> fail(const std::string& doing, int error);
     void recovered();
 
     Hd44780Config config_;

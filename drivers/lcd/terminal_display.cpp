@@ -3,6 +3,7 @@
 #include "drivers/lcd/terminal_display.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <iostream>
 
 #include <unistd.h>
@@ -17,7 +18,7 @@ TerminalDisplay TerminalDisplay::onStdout(int columns, int rows) {
     return TerminalDisplay(std::cout, ::isatty(STDOUT_FILENO) == 1, columns, rows);
 }
 
-tl::expected<void, std::string> TerminalDisplay::open() {
+tl::expected<void, DeviceError> TerminalDisplay::open() {
     std::fill(cells_.begin(), cells_.end(), ' ');
     drawn_ = false;
     if (ansi_) // a log or a pipe gets screens, not the blank glass
@@ -25,7 +26,7 @@ tl::expected<void, std::string> TerminalDisplay::open() {
     return {};
 }
 
-tl::expected<void, std::string> TerminalDisplay::show(const std::vector<std::string>& lines) {
+tl::expected<void, DeviceError> TerminalDisplay::show(const std::vector<std::string>& lines) {
     std::vector<std::uint8_t> cells;
     cells.reserve(cells_.size());
     for (int row = 0; row < rows_; ++row) {
@@ -41,11 +42,13 @@ tl::expected<void, std::string> TerminalDisplay::show(const std::vector<std::str
     return {};
 }
 
-tl::expected<void, std::string> TerminalDisplay::defineGlyph(int slot,
+tl::expected<void, DeviceError> TerminalDisplay::defineGlyph(int slot,
                                                              const std::array<std::uint8_t, 8>&,
                                                              std::string_view fallback) {
     if (slot < 0 || slot > 7)
-        return tl::unexpected("terminal: glyph slot " + std::to_string(slot) + " is not 0-7");
+        return tl::unexpected(
+            DeviceError{DeviceError::Kind::Invalid, EINVAL,
+                        "terminal: glyph slot " + std::to_string(slot) + " is not 0-7"});
     fallbacks_[static_cast<std::size_t>(slot)] = std::string(fallback);
     if (drawn_ && ansi_)
         draw(); // cells showing the slot change with it, as on the LCD

@@ -23,9 +23,9 @@ public:
     int columns() const override { return columns_; }
     int rows() const override { return rows_; }
 
-    tl::expected<void, std::string> open() override;
-    tl::expected<void, std::string> show(const std::vector<std::string>& lines) override;
-    tl::expected<void, std::string> defineGlyph(int slot, const std::array<std::uint8_t, 8>& rows,
+    tl::expected<void, DeviceError> open() override;
+    tl::expected<void, DeviceError> show(const std::vector<std::string>& lines) override;
+    tl::expected<void, DeviceError> defineGlyph(int slot, const std::array<std::uint8_t, 8>& rows,
                                                 std::string_view fallback) override;
     void setBacklight(bool on) override;
 

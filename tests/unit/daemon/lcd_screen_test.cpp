@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Tests of the LCD adapter: glyphs loaded, errors survived, failed updates retried.
+#include <cerrno>
+
 #include <gtest/gtest.h>
 
 #include "app/daemon/lcd_screen.h"
@@ -15,26 +17,26 @@ struct FlakyDisplay : drivers::CharDisplay {
     std::string name() const override { return "flaky"; }
     int columns() const override { return 16; }
     int rows() const override { return 2; }
-    tl::expected<void, std::string> open() override {
+    tl::expected<void, drivers::DeviceError> open() override {
         ++opens;
         return fail();
     }
-    tl::expected<void, std::string> show(const std::vector<std::string>& lines) override {
+    tl::expected<void, drivers::DeviceError> show(const std::vector<std::string>& lines) override {
         if (auto r = fail(); !r)
             return r;
         glass = lines;
         return {};
     }
-    tl::expected<void, std::string> defineGlyph(int, const std::array<std::uint8_t, 8>&,
-                                                std::string_view) override {
+    tl::expected<void, drivers::DeviceError> defineGlyph(int, const std::array<std::uint8_t, 8>&,
+                                                         std::string_view) override {
         ++glyphs;
         return {};
     }
     void setBacklight(bool) override {}
-    tl::expected<void, std::string> fail() {
+    tl::expected<void, drivers::DeviceError> fail() {
         if (failuresLeft > 0) {
             --failuresLeft;
-            return tl::unexpected(std::string("/dev/i2c-1: Remote I/O error"));
+            return tl::unexpected(drivers::deviceError(EREMOTEIO, "/dev/i2c-1: Remote I/O error"));
         }
         return {};
     }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Tests of GpioButton on a scripted line: wake-ups through its one fd, debounce, timestamps,
 // errors.
+#include <cerrno>
 #include <deque>
 #include <iostream>
 #include <thread>
@@ -16,6 +17,9 @@
 
 namespace rangefinder::drivers {
 namespace {
+
+using core::Edge;
+using core::monotonicNow;
 
 using namespace std::chrono_literals;
 using testing::ElementsAre;
@@ -35,19 +39,19 @@ public:
                 ::close(fd);
     }
     std::string name() const override { return "scripted:17"; }
-    tl::expected<void, std::string> open() override {
+    tl::expected<void, DeviceError> open() override {
         if (::pipe2(pipe_, O_NONBLOCK | O_CLOEXEC) != 0)
-            return tl::unexpected(std::string("pipe2"));
+            return tl::unexpected(deviceError(errno, "pipe2"));
         return {};
     }
     int fd() const override { return pipe_[0]; }
-    tl::expected<bool, std::string> active() override { return level; }
-    tl::expected<std::vector<LineEdge>, std::string> read() override {
+    tl::expected<bool, DeviceError> active() override { return level; }
+    tl::expected<std::vector<LineEdge>, DeviceError> read() override {
         char drain[64];
         while (::read(pipe_[0], drain, sizeof drain) > 0) {
         }
         if (!failure.empty())
-            return tl::unexpected(failure);
+            return tl::unexpected(deviceError(ENODEV, failure));
         std::vector<LineEdge> edges(queue.begin(), queue.end());
         queue.clear();
         return edges;
@@ -136,7 +140,7 @@ TEST(AGpioButton, PassesOnTheLinesReadError) {
     f.line->push(true, monotonicNow());
     auto events = f.button.read();
     ASSERT_FALSE(events);
-    EXPECT_THAT(events.error(), HasSubstr("No such device"));
+    EXPECT_THAT(events.error().message, HasSubstr("No such device"));
 }
 
 TEST(AGpioButton, HasNoFdAndNoEventsBeforeItIsOpen) {
@@ -149,7 +153,7 @@ TEST(AGpiodLine, ReportsAMissingChipAsAnErrorRatherThanAnException) {
     GpioButton button(GpioButtonConfig{{.chip = "/dev/gpiochip-that-does-not-exist"}});
     const auto r = button.open();
     ASSERT_FALSE(r);
-    EXPECT_THAT(r.error(), HasSubstr("gpiochip-that-does-not-exist"));
+    EXPECT_THAT(r.error().message, HasSubstr("gpiochip-that-does-not-exist"));
     EXPECT_EQ(button.fd(), -1);
 }
 
@@ -157,7 +161,7 @@ TEST(AGpiodLine, ReportsALineNameNoChipHas) {
     GpiodLine line({.chip = "", .line = "NO_SUCH_TRIGGER_LINE"});
     const auto r = line.open();
     ASSERT_FALSE(r);
-    EXPECT_THAT(r.error(), HasSubstr("NO_SUCH_TRIGGER_LINE"));
+    EXPECT_THAT(r.error().message, HasSubstr("NO_SUCH_TRIGGER_LINE"));
 }
 
 } // namespace

@@ -12,6 +12,9 @@
 namespace rangefinder::drivers {
 namespace {
 
+using core::ButtonEvent;
+using core::Edge;
+
 using namespace std::chrono_literals;
 using testing::HasSubstr;
 
@@ -90,7 +93,7 @@ TEST(AKeyboardButton, RefusesSomethingThatIsNotATerminal) {
     KeyboardButton button({.fd = fds[0]});
     const auto r = button.open();
     ASSERT_FALSE(r);
-    EXPECT_THAT(r.error(), HasSubstr("not a terminal"));
+    EXPECT_THAT(r.error().message, HasSubstr("not a terminal"));
     EXPECT_EQ(button.fd(), -1);
     ::close(fds[0]);
     ::close(fds[1]);

@@ -15,6 +15,10 @@
 namespace rangefinder::drivers {
 namespace {
 
+using core::ButtonEvent;
+using core::Edge;
+using core::monotonicNow;
+
 using namespace std::chrono_literals;
 using testing::HasSubstr;
 using testing::IsEmpty;
@@ -127,7 +131,7 @@ TEST(ASocketButton, RefusesToTakeOverTheSocketOfALiveDaemon) {
     SocketButton second({.path = dir.file("control.sock")});
     const auto r = second.open();
     ASSERT_FALSE(r);
-    EXPECT_THAT(r.error(), HasSubstr("already listening"));
+    EXPECT_THAT(r.error().message, HasSubstr("already listening"));
     EXPECT_EQ(pressAndServe(first, dir.file("control.sock")).size(), 2u);
 }
 
@@ -137,7 +141,7 @@ TEST(ASocketButton, LeavesAFileThatIsNotASocketAlone) {
     SocketButton button({.path = dir.file("control.sock")});
     const auto r = button.open();
     ASSERT_FALSE(r);
-    EXPECT_THAT(r.error(), HasSubstr("not a socket"));
+    EXPECT_THAT(r.error().message, HasSubstr("not a socket"));
     EXPECT_TRUE(std::filesystem::is_regular_file(dir.file("control.sock")));
 }
 
@@ -156,7 +160,7 @@ TEST(ASocketButton, ReportsADirectoryThatDoesNotExist) {
     SocketButton button({.path = dir.file("missing/control.sock")});
     const auto r = button.open();
     ASSERT_FALSE(r);
-    EXPECT_THAT(r.error(), HasSubstr("No such file or directory"));
+    EXPECT_THAT(r.error().message, HasSubstr("No such file or directory"));
 }
 
 } // namespace

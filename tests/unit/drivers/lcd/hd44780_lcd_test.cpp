@@ -217,7 +217,7 @@ TEST(AnHd44780Lcd, RejectsAnImpossibleGeometryWithoutTouchingTheBus) {
     Bench b(config);
     const auto r = b.display.open();
     ASSERT_FALSE(r);
-    EXPECT_THAT(r.error(), HasSubstr("rows must be 1, 2 or 4"));
+    EXPECT_THAT(r.error().message, HasSubstr("rows must be 1, 2 or 4"));
     EXPECT_EQ(b.bus.opens(), 0);
 }
 
@@ -234,8 +234,8 @@ TEST_P(AnHd44780LcdOnAFailingBus, ReportsTheErrorAndReinitialisesAtTheNextUpdate
     b.bus.failTransfers(error, 1, 2);
     const auto failed = b.display.show({"12.3 cm", "MEASURING"});
     ASSERT_FALSE(failed);
-    EXPECT_THAT(failed.error(), HasSubstr("/dev/i2c-1 0x27"));
-    EXPECT_THAT(failed.error(), HasSubstr(std::strerror(error)));
+    EXPECT_THAT(failed.error().message, HasSubstr("/dev/i2c-1 0x27"));
+    EXPECT_THAT(failed.error().message, HasSubstr(std::strerror(error)));
     EXPECT_EQ(b.display.stats().failures, 1u);
 
     ASSERT_TRUE(b.display.show({"12.3 cm", "MEASURING"}));
@@ -256,7 +256,7 @@ TEST(AnHd44780Lcd, RecoversWhenTheModuleIsUnpluggedAndPluggedBack) {
     for (int i = 0; i < 5; ++i) {
         const auto r = b.display.show({"12.3 cm", std::to_string(i)});
         ASSERT_FALSE(r);
-        EXPECT_THAT(r.error(), HasSubstr("no ACK from 0x27"));
+        EXPECT_THAT(r.error().message, HasSubstr("no ACK from 0x27"));
     }
     b.bus.replug(); // power-on state again: 8-bit mode, black blocks, port all high
     b.clock.advance(100ms);
@@ -272,8 +272,8 @@ TEST(AnHd44780Lcd, ReportsAMissingBusAndRetries) {
     b.bus.failOpens(ENOENT);
     const auto r = b.display.open();
     ASSERT_FALSE(r);
-    EXPECT_THAT(r.error(), HasSubstr("opening"));
-    EXPECT_THAT(r.error(), HasSubstr("no such I2C bus"));
+    EXPECT_THAT(r.error().message, HasSubstr("opening"));
+    EXPECT_THAT(r.error().message, HasSubstr("no such I2C bus"));
     ASSERT_TRUE(b.display.show({"READY", ""}));
     EXPECT_EQ(b.lcd.line(0), "READY           ");
 }
@@ -284,7 +284,7 @@ TEST(AnHd44780Lcd, ReportsAModuleAtAnotherAddress) {
     Bench b(config);
     const auto r = b.display.open();
     ASSERT_FALSE(r);
-    EXPECT_THAT(r.error(), HasSubstr("no ACK from 0x3F"));
+    EXPECT_THAT(r.error().message, HasSubstr("no ACK from 0x3F"));
 }
 
 TEST(AnHd44780Lcd, CostsFarFewerBytesForOneCellThanForAFullScreen) {
