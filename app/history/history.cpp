@@ -11,6 +11,8 @@
 #include <limits>
 #include <system_error>
 
+#include <sqlite3.h>
+
 #include "app/history/sha256.h"
 #include "app/history/timestamp.h"
 

@@ -4,17 +4,19 @@
 
 #include <memory>
 
-#include <sqlite3.h>
+// SQLite's types stay opaque outside app/history's sources: no header includes <sqlite3.h>.
+struct sqlite3;
+struct sqlite3_stmt;
 
 namespace rangefinder::history {
 
 struct CloseDb {
     // sqlite3_close_v2 defers the close until the last statement is finalized, so an
     // order mistake cannot leak the connection.
-    void operator()(sqlite3* db) const noexcept { sqlite3_close_v2(db); }
+    void operator()(sqlite3* db) const noexcept;
 };
 struct FinalizeStmt {
-    void operator()(sqlite3_stmt* stmt) const noexcept { sqlite3_finalize(stmt); }
+    void operator()(sqlite3_stmt* stmt) const noexcept;
 };
 
 using DbHandle = std::unique_ptr<sqlite3, CloseDb>;
@@ -27,10 +29,7 @@ public:
     explicit StmtReset(sqlite3_stmt* stmt) : stmt_(stmt) {}
     StmtReset(const StmtReset&) = delete;
     StmtReset& operator=(const StmtReset&) = delete;
-    ~StmtReset() {
-        sqlite3_reset(stmt_);
-        sqlite3_clear_bindings(stmt_);
-    }
+    ~StmtReset();
 
 private:
     sqlite3_stmt* stmt_;
