@@ -11,6 +11,7 @@
 #include "app/cli/measure_dataset.h"
 #include "app/cli/output.h"
 #include "app/config/profile.h"
+#include "app/ranging/pair_meter.h"
 
 namespace rangefinder::cli {
 namespace {
@@ -54,9 +55,8 @@ int measureOne(const MeasureOptions& opt, Streams io, const config::Config& sett
         io.err << "rangefinder measure: " << opt.left << ": " << *wrongSize << "\n";
         return kBadInput;
     }
-    vision::TargetDetector left(settings.vision), right(settings.vision);
-    const ranging::PairReading pair =
-        ranging::measurePair(left.detect(images->first), right.detect(images->second), model);
+    ranging::PairMeter meter(model, settings.vision);
+    const ranging::PairReading pair = meter.measure(images->first, images->second);
     if (opt.json)
         io.out << pairJson(pair, std::nullopt).dump() << "\n";
     else
@@ -156,7 +156,7 @@ void addMeasureCommand(CLI::App& app, Action& action) {
                 io.err << "rangefinder measure: " << model.error().second << "\n";
                 return model.error().first;
             }
-            if (opt->sizeTable && !(*model)->intrinsics(ranging::Side::Left)) {
+            if (opt->sizeTable && !(*model)->intrinsics(core::Side::Left)) {
                 io.err
                     << "rangefinder measure: --size-table needs the cameras' intrinsics: a "
                        "profile with a stereo calibration (--profile P, from calibrate-stereo)\n";

@@ -6,8 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "app/ranging/reading.h"
-#include "app/vision/target.h"
+#include "app/ranging/pair_meter.h"
 
 namespace rangefinder::cli {
 namespace {
@@ -47,7 +46,7 @@ tl::expected<MeasuredDataset, std::string> measureDataset(const std::filesystem:
         return tl::unexpected(dataset.error());
     MeasuredDataset measured{std::move(*dataset), {}, {}};
     measured.rows.reserve(measured.dataset.rows.size());
-    vision::TargetDetector left(settings), right(settings);
+    ranging::PairMeter meter(model, settings);
     for (const drivers::DatasetRow& row : measured.dataset.rows) {
         auto images = loadPair(measured.dataset.leftPath(row), measured.dataset.rightPath(row));
         if (!images)
@@ -73,9 +72,7 @@ tl::expected<MeasuredDataset, std::string> measureDataset(const std::filesystem:
                                       "' is not a positive number");
         }
         measured.rows.push_back(
-            {row.actualCm,
-             ranging::measurePair(left.detect(images->first), right.detect(images->second), model),
-             width});
+            {row.actualCm, meter.measure(images->first, images->second), width});
     }
     return measured;
 }

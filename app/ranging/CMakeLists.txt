@@ -3,7 +3,7 @@
 # area models, stereo triangulation, their fusion), calibration fits, object size, statistics.
 add_library(rangefinder_ranging status.cpp polynomial.cpp model.cpp area_cubic_model.cpp
             area_pinhole_model.cpp area_fit.cpp stereo_calibration.cpp stereo_model.cpp
-            fused_model.cpp outline.cpp statistics.cpp reading.cpp)
-target_include_directories(rangefinder_ranging PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rangefinder_ranging PUBLIC rangefinder_vision tl::expected
-    PRIVATE opencv_calib3d)
+            fused_model.cpp outline.cpp statistics.cpp reading.cpp pair_meter.cpp)
+rangefinder_expose(rangefinder_ranging)
+target_link_libraries(rangefinder_ranging PUBLIC rangefinder_core rangefinder_vision tl::expected
+    PRIVATE rangefinder_log opencv_calib3d)

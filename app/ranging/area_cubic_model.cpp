@@ -6,8 +6,8 @@
 
 namespace rangefinder::ranging {
 
-AreaCubicModel::AreaCubicModel(Cubic cubic, Span span, std::string_view name, AreaSource source,
-                               double relativeUncertainty)
+AreaCubicModel::AreaCubicModel(Cubic cubic, DistanceRange span, std::string_view name,
+                               AreaSource source, double relativeUncertainty)
     : cubic_(cubic), span_(span), name_(name), source_(source),
       relativeUncertainty_(relativeUncertainty) {}
 

@@ -21,13 +21,13 @@ class AreaCubicModel final : public DistanceModel {
 public:
     // `relativeUncertainty`: one standard deviation of a pair's distance as a fraction of it
     // (a fit's RMS residual).
-    explicit AreaCubicModel(Cubic cubic = kThesisCubic, Span span = {},
+    explicit AreaCubicModel(Cubic cubic = kThesisCubic, DistanceRange span = {},
                             std::string_view name = "thesis_cubic",
                             AreaSource source = AreaSource::Centre,
                             double relativeUncertainty = kThesisRelativeUncertainty);
 
     std::string_view name() const override { return name_; }
-    Span span() const override { return span_; }
+    DistanceRange span() const override { return span_; }
 
     // The area of `source`, then distanceForArea.
     Estimate estimate(const vision::Blob& left, const vision::Blob& right) const override;
@@ -41,7 +41,7 @@ public:
 
 private:
     Cubic cubic_;
-    Span span_;
+    DistanceRange span_;
     std::string name_;
     AreaSource source_;
     double relativeUncertainty_;

@@ -59,7 +59,7 @@ struct FittedPinhole {
 struct AreaCalibration {
     std::string dataset; // where the pairs came from, for the record
     cv::Size imageSize;
-    Span span;             // the nearest and farthest calibration distances
+    DistanceRange span;    // the nearest and farthest calibration distances
     std::size_t pairs = 0; // pairs fitted
     std::size_t distances = 0;
     FittedPinhole pinholeLeft, pinholeRight;

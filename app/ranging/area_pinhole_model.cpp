@@ -21,7 +21,7 @@ std::optional<double> PinholeFit::distanceFor(double area) const {
     return focalPxCm / r;
 }
 
-AreaPinholeModel::AreaPinholeModel(PinholeFit fit, Span span, std::string_view name,
+AreaPinholeModel::AreaPinholeModel(PinholeFit fit, DistanceRange span, std::string_view name,
                                    AreaSource source, double relativeUncertainty)
     : fit_(fit), span_(span), name_(name), source_(source),
       relativeUncertainty_(relativeUncertainty) {}

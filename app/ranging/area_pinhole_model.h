@@ -23,18 +23,18 @@ struct PinholeFit {
 
 class AreaPinholeModel final : public DistanceModel {
 public:
-    AreaPinholeModel(PinholeFit fit, Span span, std::string_view name, AreaSource source,
+    AreaPinholeModel(PinholeFit fit, DistanceRange span, std::string_view name, AreaSource source,
                      double relativeUncertainty);
 
     std::string_view name() const override { return name_; }
-    Span span() const override { return span_; }
+    DistanceRange span() const override { return span_; }
     Estimate estimate(const vision::Blob& left, const vision::Blob& right) const override;
 
     const PinholeFit& fit() const { return fit_; }
 
 private:
     PinholeFit fit_;
-    Span span_;
+    DistanceRange span_;
     std::string name_;
     AreaSource source_;
     double relativeUncertainty_;

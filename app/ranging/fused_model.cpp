@@ -24,12 +24,12 @@ FusedModel::FusedModel(std::vector<FusionPart> parts, std::string name,
                        std::optional<cv::Size> imageSize)
     : parts_(std::move(parts)), name_(std::move(name)), imageSize_(imageSize) {}
 
-Span FusedModel::span() const {
-    Span s{0, 0};
+DistanceRange FusedModel::span() const {
+    DistanceRange s{0, 0};
     bool first = true;
     for (const FusionPart& p : parts_) {
-        const Span ps = p.model->span();
-        s = first ? ps : Span{std::min(s.minCm, ps.minCm), std::max(s.maxCm, ps.maxCm)};
+        const DistanceRange ps = p.model->span();
+        s = first ? ps : DistanceRange{std::min(s.minCm, ps.minCm), std::max(s.maxCm, ps.maxCm)};
         first = false;
     }
     return s;
@@ -40,7 +40,7 @@ bool FusedModel::usesAreasOnly() const {
                        [](const FusionPart& p) { return p.model->usesAreasOnly(); });
 }
 
-const CameraIntrinsics* FusedModel::intrinsics(Side side) const {
+const CameraIntrinsics* FusedModel::intrinsics(core::Side side) const {
     for (const FusionPart& p : parts_)
         if (const CameraIntrinsics* i = p.model->intrinsics(side))
             return i;

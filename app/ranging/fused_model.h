@@ -31,10 +31,10 @@ public:
                         std::optional<cv::Size> imageSize = std::nullopt);
 
     std::string_view name() const override { return name_; }
-    Span span() const override; // the nearest to the farthest any part covers
+    DistanceRange span() const override; // the nearest to the farthest any part covers
     Estimate estimate(const vision::Blob& left, const vision::Blob& right) const override;
     bool usesAreasOnly() const override;
-    const CameraIntrinsics* intrinsics(Side side) const override;
+    const CameraIntrinsics* intrinsics(core::Side side) const override;
     std::optional<std::string> frameSizeError(cv::Size size) const override;
 
 private:

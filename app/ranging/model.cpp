@@ -5,7 +5,7 @@
 namespace rangefinder::ranging {
 
 Estimate Estimate::single(std::string_view method, std::optional<double> distanceCm,
-                          double relativeUncertainty, const Span& span) {
+                          double relativeUncertainty, const DistanceRange& span) {
     Estimate e;
     e.distanceCm = distanceCm;
     if (!distanceCm)

@@ -12,11 +12,12 @@
 #include <opencv2/core/types.hpp>
 
 #include "app/vision/target.h"
+#include "base/core/side.h"
 
 namespace rangefinder::ranging {
 
 // The distances a model was calibrated on; readings outside are flagged out of range.
-struct Span {
+struct DistanceRange {
     double minCm = 25;
     double maxCm = 50;
 
@@ -41,12 +42,10 @@ struct Estimate {
 
     // The answer of a model of one method: `distanceCm` with `relativeUncertainty` of it.
     static Estimate single(std::string_view method, std::optional<double> distanceCm,
-                           double relativeUncertainty, const Span& span);
+                           double relativeUncertainty, const DistanceRange& span);
 };
 
 class CameraIntrinsics;
-
-enum class Side { Left, Right };
 
 class DistanceModel {
 public:
@@ -56,7 +55,7 @@ public:
     virtual std::string_view name() const = 0;
     // The calibrated distances; for a model of several methods, from the nearest to the
     // farthest any of them covers.
-    virtual Span span() const = 0;
+    virtual DistanceRange span() const = 0;
 
     // The distance to a target measured as `left` and `right` in one stereo pair.
     virtual Estimate estimate(const vision::Blob& left, const vision::Blob& right) const = 0;
@@ -72,7 +71,7 @@ public:
     virtual bool usesAreasOnly() const { return true; }
 
     // A camera's calibrated intrinsics (for object size), when the model has them.
-    virtual const CameraIntrinsics* intrinsics(Side) const { return nullptr; }
+    virtual const CameraIntrinsics* intrinsics(core::Side) const { return nullptr; }
 
     // Why frames of this size cannot be measured with the model (it was calibrated on
     // another size), or nullopt.

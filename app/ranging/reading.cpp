@@ -18,7 +18,7 @@ std::optional<ObjectSize> pairSize(const vision::Blob& left, const vision::Blob&
                                    const DistanceModel& model, double distanceCm) {
     std::optional<ObjectSize> sizes[2];
     const vision::Blob* blobs[2] = {&left, &right};
-    const Side sides[2] = {Side::Left, Side::Right};
+    const core::Side sides[2] = {core::Side::Left, core::Side::Right};
     for (int i = 0; i < 2; ++i)
         if (const CameraIntrinsics* camera = model.intrinsics(sides[i]))
             sizes[i] = objectSize(*blobs[i], *camera, distanceCm);

@@ -45,7 +45,7 @@ struct StereoCalibration {
     cv::Vec3d translationMm{-80, 0, 0};
     double rmsStereoPx = 0; // cv::stereoCalibrate's RMS reprojection error, both cameras
     double maxTiltDeg = 0;  // the most tilted board, for the record
-    Span span;              // where the triangulation is trusted (see calibrateStereo)
+    DistanceRange span;     // where the triangulation is trusted (see calibrateStereo)
 
     double baselineMm() const { return cv::norm(translationMm); }
 };

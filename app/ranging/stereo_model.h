@@ -32,10 +32,10 @@ public:
     explicit StereoModel(StereoCalibration calibration);
 
     std::string_view name() const override { return "stereo"; }
-    Span span() const override { return calibration_.span; }
+    DistanceRange span() const override { return calibration_.span; }
     bool usesAreasOnly() const override { return false; }
-    const CameraIntrinsics* intrinsics(Side side) const override {
-        return side == Side::Left ? &calibration_.left : &calibration_.right;
+    const CameraIntrinsics* intrinsics(core::Side side) const override {
+        return side == core::Side::Left ? &calibration_.left : &calibration_.right;
     }
     std::optional<std::string> frameSizeError(cv::Size size) const override;
 

@@ -112,9 +112,9 @@ TEST(TheAreaModel, HasNoAnswerForANonPositiveOrNonFiniteArea) {
 TEST(AFittedCubicWithSeveralRoots, AnswersWithTheRootInsideItsSpan) {
     // area = (x - 10)(x - 30)(x - 60) + 1000 crosses 1000 at 10, 30 and 60.
     const Cubic c{{-18000 + 1000, 2700, -100, 1}};
-    const AreaCubicModel model(c, Span{25, 50}, "fitted");
+    const AreaCubicModel model(c, DistanceRange{25, 50}, "fitted");
     EXPECT_NEAR(*model.distanceForArea(1000), 30, 1e-9);
-    const AreaCubicModel nearTop(c, Span{52, 70}, "fitted");
+    const AreaCubicModel nearTop(c, DistanceRange{52, 70}, "fitted");
     EXPECT_NEAR(*nearTop.distanceForArea(1000), 60, 1e-9);
 }
 

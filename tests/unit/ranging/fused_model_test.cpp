@@ -13,10 +13,10 @@ namespace {
 // A method that answers a fixed distance with a fixed sigma.
 class Fixed final : public DistanceModel {
 public:
-    Fixed(std::string name, double cm, double sigmaCm, Span span)
+    Fixed(std::string name, double cm, double sigmaCm, DistanceRange span)
         : name_(std::move(name)), cm_(cm), sigma_(sigmaCm), span_(span) {}
     std::string_view name() const override { return name_; }
-    Span span() const override { return span_; }
+    DistanceRange span() const override { return span_; }
     Estimate estimate(const vision::Blob&, const vision::Blob&) const override {
         return Estimate::single(name_, cm_, sigma_ / cm_, span_);
     }
@@ -24,7 +24,7 @@ public:
 private:
     std::string name_;
     double cm_, sigma_;
-    Span span_;
+    DistanceRange span_;
 };
 
 FusedModel fuse(Fixed a, Fixed b) {
@@ -85,7 +85,7 @@ TEST(AFusedModel, FlagsAnAnswerNoMethodWasCalibratedFor) {
 
 TEST(AFusedModel, AsksAnAreaModelOnlyAboutADisc) {
     std::vector<FusionPart> parts;
-    parts.push_back({std::make_unique<Fixed>("area", 100, 1, Span{10, 200}), true});
+    parts.push_back({std::make_unique<Fixed>("area", 100, 1, DistanceRange{10, 200}), true});
     const FusedModel m(std::move(parts));
     vision::Blob square = disc();
     square.round = false;
