@@ -11,10 +11,9 @@
 #include <set>
 #include <sstream>
 
-#include <toml++/toml.h>
-
 #include "app/config/schema.h"
-#include "app/log/log.h"
+#include "app/config/toml_reader.h"
+#include "base/log/log.h"
 
 namespace rangefinder::config {
 namespace {
@@ -37,7 +36,7 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 
 class Loader final : public Binder {
 public:
-    Loader(const toml::table& root, std::string source) : root_(root), source_(std::move(source)) {}
+    Loader(const toml::table& root, TomlReader& reader) : root_(root), reader_(reader) {}
 
     void section(const std::string& name, const std::string&) override {
         section_ = name;
@@ -68,8 +67,8 @@ public:
         const toml::node* node = find(key);
         if (!node)
             return;
-        const auto value = node->value<double>();
-        if (!value || !(node->is_integer() || node->is_floating_point()))
+        const auto value = TomlReader::number(*node);
+        if (!value)
             return fail(*node, full(key), "expected a number " + range(lo, hi));
         if (!(*value >= lo && *value <= hi))
             return fail(*node, full(key), formatNumber(*value) + " is outside " + range(lo, hi));
@@ -86,29 +85,17 @@ public:
     }
 
     void text(const std::string& key, std::string& field, const std::string&) override {
-        const toml::node* node = find(key);
-        if (!node)
-            return;
-        if (!node->is_string())
-            return fail(*node, full(key), "expected a string in quotes");
-        field = node->as_string()->get();
+        if (const toml::node* node = find(key))
+            field = reader_.text(*node, full(key)).value_or(field);
     }
 
     void numbers(const std::string& key, std::vector<double*> fields, const std::string&) override {
         const toml::node* node = find(key);
         if (!node)
             return;
-        const toml::array* array = node->as_array();
-        const std::string want =
-            "expected an array of " + std::to_string(fields.size()) + " numbers";
-        if (!array || array->size() != fields.size())
-            return fail(*node, full(key), want);
-        for (std::size_t i = 0; i < fields.size(); ++i) {
-            const auto value = (*array)[i].value<double>();
-            if (!value || !std::isfinite(*value))
-                return fail(*node, full(key), want);
-            *fields[i] = *value;
-        }
+        if (const auto values = reader_.numbers(*node, full(key), fields.size()))
+            for (std::size_t i = 0; i < fields.size(); ++i)
+                *fields[i] = (*values)[i];
     }
 
     void integers(const std::string& key, std::array<int, 8>& fields, long lo, long hi,
@@ -175,7 +162,7 @@ public:
         fail(line == lines_.end() ? 0 : line->second, message);
     }
 
-    const std::optional<std::string>& error() const { return error_; }
+    const std::optional<std::string>& error() const { return reader_.error(); }
 
 private:
     std::string full(const std::string& key) const { return section_ + "." + key; }
@@ -210,20 +197,16 @@ private:
     }
 
     void fail(const toml::node& node, const std::string& key, const std::string& what) {
-        fail(node.source().begin.line, key + ": " + what);
+        reader_.fail(node, key, what);
     }
-    void fail(std::size_t line, const std::string& message) {
-        if (!error_) // the first error is the one to fix first
-            error_ = source_ + ":" + std::to_string(line) + ": " + message;
-    }
+    void fail(std::size_t line, const std::string& message) { reader_.fail(line, message); }
 
     const toml::table& root_;
-    std::string source_;
+    TomlReader& reader_;
     std::string section_;
     const toml::table* current_ = nullptr;
     std::set<std::string> sections_, known_;
     std::map<std::string, std::size_t> lines_;
-    std::optional<std::string> error_;
 };
 
 class ExampleWriter final : public Binder {
@@ -289,15 +272,12 @@ private:
 } // namespace
 
 tl::expected<Config, std::string> parse(std::string_view text, const std::string& source) {
-    toml::table root;
-    try {
-        root = toml::parse(text, source);
-    } catch (const toml::parse_error& e) {
-        return tl::unexpected(source + ":" + std::to_string(e.source().begin.line) + ": " +
-                              std::string(e.description()));
-    }
+    TomlReader reader(source);
+    const std::optional<toml::table> root = reader.parse(text);
+    if (!root)
+        return tl::unexpected(*reader.error());
     Config config;
-    Loader loader(root, source);
+    Loader loader(*root, reader);
     describe(config, loader);
     loader.checkUnknown();
     if (!loader.error()) {
@@ -313,9 +293,8 @@ tl::expected<Config, std::string> parse(std::string_view text, const std::string
             loader.failKey("lcd.pins: every PCF8574 bit may drive only one pin");
         else if (config.cameras.source == CameraSource::Replay && config.cameras.dataset.empty())
             loader.failKey("cameras.source: \"replay\" needs cameras.dataset");
-        else if (!log::validLevels(config.log.levels))
-            loader.failKey("log.levels: \"" + config.log.levels +
-                           "\" is not a level spec like \"info\" or \"warn,Camera=debug\"");
+        else if (auto why = log::levelsError(config.log.levels))
+            loader.failKey("log.levels: \"" + config.log.levels + "\" " + *why);
     }
     if (loader.error())
         return tl::unexpected(*loader.error());

@@ -20,7 +20,7 @@ namespace rangefinder::config {
 inline constexpr const char* kDefaultPath = "/etc/rangefinder/rangefinder.toml";
 
 struct RangingSettings {
-    ranging::Span span;                                    // the calibrated range, cm
+    ranging::DistanceRange span;                           // the calibrated range, cm
     std::array<double, 4> cubic = ranging::kThesisCubic.c; // area(x) = c0 + c1 x + c2 x^2 + c3 x^3
     std::string profile; // a calibration profile (TOML); empty: the cubic above
     ranging::AreaFit areaFit = ranging::AreaFit::Pinhole; // with a profile: which area fit
@@ -107,16 +107,17 @@ struct Config {
 // Parses `text` (named `source` in messages). Errors are one line each:
 // "SOURCE:LINE: KEY: what is wrong" — a TOML syntax error, an unknown key (with the
 // nearest known one), a wrong type or a value out of range.
-tl::expected<Config, std::string> parse(std::string_view text, const std::string& source);
+[[nodiscard]] tl::expected<Config, std::string> parse(std::string_view text,
+                                                      const std::string& source);
 
 // A whole file's bytes; the error names the file and says why (strerror).
-tl::expected<std::string, std::string> readText(const std::filesystem::path& path);
+[[nodiscard]] tl::expected<std::string, std::string> readText(const std::filesystem::path& path);
 
 // The shortest TOML number that reads back as exactly `v` (settings and profiles write it).
 std::string formatNumber(double v);
 
 // Reads and parses a file; a missing or unreadable file is an error naming it.
-tl::expected<Config, std::string> load(const std::filesystem::path& path);
+[[nodiscard]] tl::expected<Config, std::string> load(const std::filesystem::path& path);
 
 // The documented example: every key, its meaning and its default. The installed
 // rangefinder.toml is exactly this text (a test checks it).

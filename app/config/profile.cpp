@@ -10,9 +10,9 @@
 #include <set>
 #include <sstream>
 
-#include <toml++/toml.h>
 #include <unistd.h>
 
+#include "app/config/toml_reader.h"
 #include "app/ranging/area_cubic_model.h"
 #include "app/ranging/fused_model.h"
 
@@ -35,7 +35,7 @@ std::string quoted(const std::string& s) {
 // Strict reading of the tables: every key present, of its type and range, none unknown.
 class Reader {
 public:
-    Reader(std::string source) : source_(std::move(source)) {}
+    explicit Reader(TomlReader& toml) : toml_(toml) {}
 
     const toml::table* table(const toml::table& parent, const std::string& path,
                              const std::string& key) {
@@ -57,8 +57,8 @@ public:
         const toml::node* node = get(t, path, key);
         if (!node)
             return 0;
-        const auto v = node->value<double>();
-        if (!v || !(node->is_floating_point() || node->is_integer()) || !std::isfinite(*v)) {
+        const auto v = TomlReader::number(*node);
+        if (!v || !std::isfinite(*v)) {
             fail(*node, join(path, key), "expected a number");
             return 0;
         }
@@ -70,37 +70,15 @@ public:
 
     std::vector<double> reals(const toml::table& t, const std::string& path, const std::string& key,
                               std::size_t count) {
-        std::vector<double> out(count, 0);
         const toml::node* node = get(t, path, key);
         if (!node)
-            return out;
-        const toml::array* a = node->as_array();
-        if (!a || a->size() != count) {
-            fail(*node, join(path, key),
-                 "expected an array of " + std::to_string(count) + " numbers");
-            return out;
-        }
-        for (std::size_t i = 0; i < count; ++i) {
-            const auto v = (*a)[i].value<double>();
-            if (!v || !std::isfinite(*v)) {
-                fail(*node, join(path, key),
-                     "expected an array of " + std::to_string(count) + " numbers");
-                return out;
-            }
-            out[i] = *v;
-        }
-        return out;
+            return std::vector<double>(count, 0);
+        return toml_.numbers(*node, join(path, key), count).value_or(std::vector<double>(count, 0));
     }
 
     std::string text(const toml::table& t, const std::string& path, const std::string& key) {
         const toml::node* node = get(t, path, key);
-        if (!node)
-            return {};
-        if (!node->is_string()) {
-            fail(*node, join(path, key), "expected a string in quotes");
-            return {};
-        }
-        return node->as_string()->get();
+        return node ? toml_.text(*node, join(path, key)).value_or("") : std::string();
     }
 
     cv::Size size(const toml::table& t, const std::string& path, const std::string& key) {
@@ -113,9 +91,9 @@ public:
         return {static_cast<int>(v[0]), static_cast<int>(v[1])};
     }
 
-    ranging::Span span(const toml::table& t, const std::string& path) {
+    ranging::DistanceRange span(const toml::table& t, const std::string& path) {
         const std::vector<double> v = reals(t, path, "span_cm", 2);
-        if (!error_ && !(v[0] > 0 && v[0] < v[1]))
+        if (!error() && !(v[0] > 0 && v[0] < v[1]))
             fail(*t.get("span_cm"), join(path, "span_cm"),
                  "expected [nearest, farthest] cm, 0 < nearest < farthest");
         return {v[0], v[1]};
@@ -131,11 +109,9 @@ public:
     }
 
     void fail(const toml::node& node, const std::string& key, const std::string& what) {
-        if (!error_)
-            error_ =
-                source_ + ":" + std::to_string(node.source().begin.line) + ": " + key + ": " + what;
+        toml_.fail(node, key, what);
     }
-    const std::optional<std::string>& error() const { return error_; }
+    const std::optional<std::string>& error() const { return toml_.error(); }
 
 private:
     static std::string join(const std::string& path, const std::string& key) {
@@ -152,9 +128,8 @@ private:
         return node;
     }
 
-    std::string source_;
+    TomlReader& toml_;
     std::set<std::string> known_;
-    std::optional<std::string> error_;
 };
 
 ranging::FitResiduals residuals(Reader& r, const toml::table& t, const std::string& path) {
@@ -319,14 +294,12 @@ tl::expected<Profile, std::string> update(const std::filesystem::path& path, con
 } // namespace
 
 tl::expected<Profile, std::string> parseProfile(std::string_view text, const std::string& source) {
-    toml::table root;
-    try {
-        root = toml::parse(text, source);
-    } catch (const toml::parse_error& e) {
-        return tl::unexpected(source + ":" + std::to_string(e.source().begin.line) + ": " +
-                              std::string(e.description()));
-    }
-    Reader r(source);
+    TomlReader toml(source);
+    const std::optional<toml::table> parsed = toml.parse(text);
+    if (!parsed)
+        return tl::unexpected(*toml.error());
+    const toml::table& root = *parsed;
+    Reader r(toml);
     Profile p;
     if (root.contains("area"))
         p.area = readArea(r, root);

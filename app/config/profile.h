@@ -45,6 +45,7 @@ tl::expected<Profile, std::string> updateProfile(const std::filesystem::path& pa
 // (the thesis' by default); with one, the profile's models fused (ranging.methods and
 // ranging.area_fit choose which). A relative profile path is relative to the settings file's
 // folder. The error names the settings file and key.
-tl::expected<std::unique_ptr<ranging::DistanceModel>, std::string> makeModel(const Config& config);
+[[nodiscard]] tl::expected<std::unique_ptr<ranging::DistanceModel>, std::string>
+makeModel(const Config& config);
 
 } // namespace rangefinder::config

@@ -104,6 +104,13 @@ TEST(SettingsThatContradictEachOther, AreNamedAtTheLineOfTheFirst) {
     EXPECT_THAT(errorOf("[log]\nlevels = \"loud\"\n"), StartsWith("rf.toml:2: log.levels:"));
 }
 
+TEST(ALogLevelSpec, NamingACategoryThatDoesNotExistIsRefusedWithTheCategories) {
+    EXPECT_EQ(errorOf("[log]\nlevels = \"info,Camra=debug\"\n"),
+              "rf.toml:2: log.levels: \"info,Camra=debug\" names the unknown category \"Camra\" "
+              "(Camera, Button, Lcd, Ranging, Appliance, History)");
+    EXPECT_EQ(errorOf("[log]\nlevels = \"warn,Ranging=debug,Lcd=trace\"\n"), "(no error)");
+}
+
 TEST(ATomlSyntaxError, IsNamedWithItsLine) {
     EXPECT_THAT(errorOf("[vision]\nsat_min = = 3\n"), StartsWith("rf.toml:2: "));
 }
