@@ -90,11 +90,11 @@ void Appliance::showLost() {
     setState(State::Lost, status);
 }
 
-void Appliance::onEdge(const drivers::ButtonEvent& event) {
+void Appliance::onEdge(const core::ButtonEvent& event) {
     if (state_ == State::PoweringOff)
         return;
     lastActivity_ = event.time;
-    if (event.edge == drivers::Edge::Pressed) {
+    if (event.edge == core::Edge::Pressed) {
         continuousBeforePress_ = continuous_;
         gestures_.pressed(event.time);
         trigger(event.time);
@@ -112,7 +112,7 @@ void Appliance::onEdge(const drivers::ButtonEvent& event) {
     }
 }
 
-void Appliance::trigger(Time at) {
+void Appliance::trigger(core::Time at) {
     switch (state_) {
     case State::PoweringOff:
         return;
@@ -128,7 +128,7 @@ void Appliance::trigger(Time at) {
     case State::Continuous: {
         // A press freezes the live reading and stores it.
         continuous_ = false;
-        complete(lastSamples(settings_.continuousWindow), at, true, true);
+        complete(lastSamples(settings_.continuousWindow), at, ReadingKind::Freeze);
         return;
     }
     default:
@@ -146,15 +146,15 @@ void Appliance::trigger(Time at) {
     if (recent.size() > settings_.pairsPerReading)
         recent.erase(recent.begin(), recent.end() - settings_.pairsPerReading);
     if (recent.size() == settings_.pairsPerReading) {
-        complete(std::move(recent), at, false, true);
+        complete(std::move(recent), at, ReadingKind::Press);
         return;
     }
-    const Time after = recent.empty() ? at : recent.back().time;
+    const core::Time after = recent.empty() ? at : recent.back().time;
     startJob(at, std::move(recent), after, at + settings_.measureTimeout);
 }
 
-void Appliance::startJob(Time pressedAt, std::vector<Sample> already, Time acceptAfter,
-                         Time deadline) {
+void Appliance::startJob(core::Time pressedAt, std::vector<Sample> already, core::Time acceptAfter,
+                         core::Time deadline) {
     job_ = Job{pressedAt, deadline, acceptAfter, std::move(already)};
     if (state_ != State::Waking) {
         show(ui::measuring(settings_.layout, int(job_->taken.size()),
@@ -171,7 +171,7 @@ void Appliance::finishJob() {
         setState(State::Showing, "No frames");
         return;
     }
-    complete(std::move(job.taken), job.pressedAt, false, true);
+    complete(std::move(job.taken), job.pressedAt, ReadingKind::Press);
 }
 
 std::vector<Sample> Appliance::lastSamples(std::size_t n) const {
@@ -179,7 +179,12 @@ std::vector<Sample> Appliance::lastSamples(std::size_t n) const {
     return {ring_.end() - static_cast<std::ptrdiff_t>(k), ring_.end()};
 }
 
-void Appliance::complete(std::vector<Sample> samples, Time pressedAt, bool continuous, bool save) {
+void Appliance::complete(std::vector<Sample> samples, core::Time pressedAt, ReadingKind kind) {
+    publish(measure(std::move(samples), pressedAt, kind));
+}
+
+Completed Appliance::measure(std::vector<Sample> samples, core::Time pressedAt,
+                             ReadingKind kind) const {
     Completed done;
     std::vector<ranging::PairReading> pairs;
     pairs.reserve(samples.size());
@@ -188,54 +193,58 @@ void Appliance::complete(std::vector<Sample> samples, Time pressedAt, bool conti
     done.reading = ranging::combine(pairs, model_);
     done.samples = std::move(samples);
     done.pressedAt = pressedAt;
-    done.continuous = continuous;
+    done.resultAt = now();
+    done.kind = kind;
     done.method = std::string(model_.name());
+    return done;
+}
 
-    tl::expected<std::int64_t, SaveError> saved = tl::unexpected(SaveError{});
-    if (save) {
-        // Committed before the screen says "saved"; the store keeps what it could not save
-        // and retries it.
-        saved = ports_.store.save(done);
+void Appliance::publish(Completed done) {
+    if (done.kind == ReadingKind::Live) {
+        show(screenFor(done, tl::unexpected(SaveError{})));
+        return;
     }
-
-    const ranging::Reading& r = done.reading;
-    if (r.distanceCm) {
-        ui::ResultView v;
-        v.distanceCm = *r.distanceCm;
-        v.uncertainty = settings_.uncertainty;
-        v.plusMinusCm = settings_.uncertainty == ui::Uncertainty::ThreeSigma
-                            ? r.distance.threeSigma
-                            : r.distance.standardError;
-        v.pairs = int(r.measured);
-        const ranging::Span span = model_.span();
-        v.spanMinCm = span.minCm;
-        v.spanMaxCm = span.maxCm;
-        v.range = span.contains(*r.distanceCm) ? ui::ResultView::Range::Inside
-                  : *r.distanceCm < span.minCm ? ui::ResultView::Range::TooNear
-                                               : ui::ResultView::Range::TooFar;
-        v.saved = saved ? ui::ResultView::Saved::Yes : ui::ResultView::Saved::No;
-        if (saved)
-            v.id = *saved;
-        else if (save)
-            v.note = saved.error().kind == SaveFailure::DiskFull ? "disk full" : "not saved";
-        v.continuous = continuous && !save;
-        v.leftArea = r.leftArea.mean;
-        v.rightArea = r.rightArea.mean;
-        show(ui::result(settings_.layout, settings_.units, v));
-    } else {
-        show(ui::message(settings_.layout, messageFor(r.status)));
-    }
+    // Committed before the screen says "saved"; the store keeps what it could not save and
+    // retries it.
+    const Saved saved = ports_.store.save(done);
+    show(screenFor(done, saved));
     done.shownAt = now();
-    if (save) {
-        if (settings_.record && ports_.recorder)
-            ports_.recorder->record(done);
-        ports_.observer.reading(done, saved);
-        setState(State::Showing, std::string("Showing ") + std::string(toString(r.status)));
-    }
+    if (settings_.record && ports_.recorder)
+        (void)ports_.recorder->record(done); // it logs where the frames went, or why not
+    ports_.observer.reading(done, saved);
+    setState(State::Showing, std::string("Showing ") + std::string(toString(done.reading.status)));
+}
+
+ui::Lines Appliance::screenFor(const Completed& done, const Saved& saved) const {
+    const ranging::Reading& r = done.reading;
+    if (!r.distanceCm)
+        return ui::message(settings_.layout, messageFor(r.status));
+    const bool stored = done.kind != ReadingKind::Live;
+    ui::ResultView v;
+    v.distanceCm = *r.distanceCm;
+    v.uncertainty = settings_.uncertainty;
+    v.plusMinusCm = settings_.uncertainty == ui::Uncertainty::ThreeSigma ? r.distance.threeSigma
+                                                                         : r.distance.standardError;
+    v.pairs = int(r.measured);
+    const ranging::DistanceRange span = model_.span();
+    v.spanMinCm = span.minCm;
+    v.spanMaxCm = span.maxCm;
+    v.range = span.contains(*r.distanceCm) ? ui::ResultView::Range::Inside
+              : *r.distanceCm < span.minCm ? ui::ResultView::Range::TooNear
+                                           : ui::ResultView::Range::TooFar;
+    v.saved = saved ? ui::ResultView::Saved::Yes : ui::ResultView::Saved::No;
+    if (saved)
+        v.id = *saved;
+    else if (stored)
+        v.note = saved.error().kind == SaveFailure::DiskFull ? "disk full" : "not saved";
+    v.continuous = !stored;
+    v.leftArea = r.leftArea.mean;
+    v.rightArea = r.rightArea.mean;
+    return ui::result(settings_.layout, settings_.units, v);
 }
 
 void Appliance::showLive() {
-    complete(lastSamples(settings_.continuousWindow), now(), true, false);
+    complete(lastSamples(settings_.continuousWindow), now(), ReadingKind::Live);
 }
 
 void Appliance::toggleContinuous(bool wasContinuous) {
@@ -243,7 +252,7 @@ void Appliance::toggleContinuous(bool wasContinuous) {
     job_.reset();
     if (continuous_) {
         setState(State::Continuous, "Continuous");
-        lastLiveShow_ = Time{0};
+        lastLiveShow_ = core::Time{0};
         showLive();
     } else if (state_ == State::Continuous) {
         enterReady();
@@ -294,8 +303,8 @@ void Appliance::onSample(Sample sample) {
     }
 }
 
-void Appliance::onCameraLost(Side side, std::string_view) {
-    const int i = side == Side::Left ? 0 : 1;
+void Appliance::onCameraLost(core::Side side, std::string_view) {
+    const int i = side == core::Side::Left ? 0 : 1;
     if (lost_[i] || state_ == State::PoweringOff)
         return;
     lost_[i] = true;
@@ -305,8 +314,8 @@ void Appliance::onCameraLost(Side side, std::string_view) {
     showLost();
 }
 
-void Appliance::onCameraBack(Side side) {
-    const int i = side == Side::Left ? 0 : 1;
+void Appliance::onCameraBack(core::Side side) {
+    const int i = side == core::Side::Left ? 0 : 1;
     if (!lost_[i])
         return;
     lost_[i] = false;
@@ -315,7 +324,7 @@ void Appliance::onCameraBack(Side side) {
 }
 
 void Appliance::tick() {
-    const Time t = now();
+    const core::Time t = now();
     if (gestures_.tick(t) == ui::Gesture::VeryLong) {
         powerOff();
         return;
@@ -336,9 +345,9 @@ void Appliance::tick() {
     }
 }
 
-std::optional<Time> Appliance::nextDeadline() const {
-    std::optional<Time> next;
-    auto consider = [&](Time t) { next = next ? std::min(*next, t) : t; };
+std::optional<core::Time> Appliance::nextDeadline() const {
+    std::optional<core::Time> next;
+    auto consider = [&](core::Time t) { next = next ? std::min(*next, t) : t; };
     if (auto d = gestures_.deadline())
         consider(*d);
     if (state_ == State::PoweringOff)

@@ -11,7 +11,7 @@
 #include "app/appliance/ports.h"
 #include "app/appliance/settings.h"
 #include "app/ranging/model.h"
-#include "drivers/gpio/button.h"
+#include "base/core/button_event.h"
 #include "ui/gestures.h"
 
 namespace rangefinder::appliance {
@@ -35,15 +35,15 @@ public:
     Appliance(ApplianceSettings settings, const ranging::DistanceModel& model, Ports ports);
 
     void start();
-    void onEdge(const drivers::ButtonEvent& event);
+    void onEdge(const core::ButtonEvent& event);
     void onSample(Sample sample);
-    void onCameraLost(Side side, std::string_view why);
-    void onCameraBack(Side side);
+    void onCameraLost(core::Side side, std::string_view why);
+    void onCameraBack(core::Side side);
     // Runs what is due at the clock's now: splash end, measuring timeout, the very-long
     // press, idle sleep.
     void tick();
     // When tick() next has work; the event loop arms a timer for it.
-    std::optional<Time> nextDeadline() const;
+    std::optional<core::Time> nextDeadline() const;
 
     State state() const { return state_; }
     bool continuous() const { return continuous_; }
@@ -52,20 +52,25 @@ public:
 
 private:
     struct Job {
-        Time pressedAt{0};
-        Time deadline{0};
-        Time acceptAfter{0}; // samples newer than this count
+        core::Time pressedAt{0};
+        core::Time deadline{0};
+        core::Time acceptAfter{0}; // samples newer than this count
         std::vector<Sample> taken;
     };
 
-    Time now() const { return ports_.clock(); }
+    core::Time now() const { return ports_.clock(); }
     void show(const ui::Lines& lines);
     void setState(State s, const std::string& status);
     void enterReady();
-    void trigger(Time at);
-    void startJob(Time pressedAt, std::vector<Sample> already, Time acceptAfter, Time deadline);
+    void trigger(core::Time at);
+    void startJob(core::Time pressedAt, std::vector<Sample> already, core::Time acceptAfter,
+                  core::Time deadline);
     void finishJob();
-    void complete(std::vector<Sample> samples, Time pressedAt, bool continuous, bool save);
+    // A reading from `samples`: measured, then published (stored unless live, shown, logged).
+    void complete(std::vector<Sample> samples, core::Time pressedAt, ReadingKind kind);
+    Completed measure(std::vector<Sample> samples, core::Time pressedAt, ReadingKind kind) const;
+    void publish(Completed done);
+    ui::Lines screenFor(const Completed& done, const Saved& saved) const;
     void showLive();
     void showLost();
     void toggleContinuous(bool wasContinuous);
@@ -82,9 +87,9 @@ private:
     bool continuous_ = false;
     bool continuousBeforePress_ = false;
     bool lost_[2] = {false, false};
-    Time startedAt_{0};
-    Time lastActivity_{0};
-    Time lastLiveShow_{0};
+    core::Time startedAt_{0};
+    core::Time lastActivity_{0};
+    core::Time lastLiveShow_{0};
     std::optional<Job> job_;
     std::deque<Sample> ring_;
     ui::Lines shown_;

@@ -14,6 +14,8 @@ namespace rangefinder::appliance {
 namespace {
 
 using namespace std::chrono_literals;
+using core::Side;
+using core::Time;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
@@ -105,10 +107,10 @@ protected:
         }
     }
     void press(Time hold = 120ms) {
-        app->onEdge({drivers::Edge::Pressed, clock});
+        app->onEdge({core::Edge::Pressed, clock});
         clock += hold;
         app->tick();
-        app->onEdge({drivers::Edge::Released, clock});
+        app->onEdge({core::Edge::Released, clock});
     }
     const ui::Lines& lcd() const { return app->screen(); }
 };
@@ -246,7 +248,7 @@ TEST_F(AnAppliance, AShortPressInContinuousModeFreezesAndStoresTheReading) {
     EXPECT_FALSE(app->continuous());
     EXPECT_EQ(app->state(), State::Showing);
     EXPECT_EQ(store.saved.size(), saved + 1);
-    EXPECT_TRUE(store.saved.back().continuous);
+    EXPECT_TRUE(store.saved.back().continuous());
     EXPECT_THAT(lcd()[0], StartsWith("35.0 cm"));
 }
 
@@ -308,7 +310,7 @@ TEST_F(AnAppliance, DoesNotSleepInContinuousMode) {
 
 TEST_F(AnAppliance, AVeryLongPressPowersOffWhileTheButtonIsHeld) {
     stream(30);
-    app->onEdge({drivers::Edge::Pressed, clock});
+    app->onEdge({core::Edge::Pressed, clock});
     advance(4s);
     EXPECT_EQ(power.offs, 0);
     ASSERT_TRUE(app->nextDeadline());
@@ -317,7 +319,7 @@ TEST_F(AnAppliance, AVeryLongPressPowersOffWhileTheButtonIsHeld) {
     EXPECT_EQ(power.offs, 1);
     EXPECT_EQ(app->state(), State::PoweringOff);
     EXPECT_THAT(lcd()[0], StartsWith("Powering off"));
-    app->onEdge({drivers::Edge::Released, clock});
+    app->onEdge({core::Edge::Released, clock});
     stream(5);
     EXPECT_EQ(app->state(), State::PoweringOff);
 }
