@@ -8,6 +8,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
+#include "app/devices/devices.h"
 #include "app/history/history.h"
 #include "app/history/timestamp.h"
 
@@ -29,9 +30,7 @@ std::filesystem::path historyPath(const HistoryCommandOptions& opt,
                                   const config::Config& settings) {
     if (!opt.db.empty())
         return opt.db;
-    if (!settings.history.path.empty())
-        return settings.history.path;
-    return history::defaultPath();
+    return devices::historyPath(settings);
 }
 
 // The shortest text that reads back as the same double; empty for null.

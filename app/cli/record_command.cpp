@@ -7,7 +7,8 @@
 
 #include "app/cli/cli.h"
 #include "app/cli/commands.h"
-#include "app/daemon/devices.h"
+#include "app/devices/devices.h"
+#include "base/core/clock.h"
 #include "drivers/camera/dataset.h"
 #include "drivers/camera/frame_convert.h"
 
@@ -36,7 +37,7 @@ int runRecord(const RecordOptions& opt, Streams io) {
         io.err << "rangefinder record: " << writer.error() << "\n";
         return kBadInput;
     }
-    auto stereo = daemon::makeStereo(*settings);
+    auto stereo = devices::makeStereo(*settings);
     if (!stereo) {
         io.err << "rangefinder record: " << stereo.error() << "\n";
         return kBadConfig;
@@ -49,12 +50,12 @@ int runRecord(const RecordOptions& opt, Streams io) {
         return kNotOk;
     }
     const int wanted = opt.pairs > 0 ? opt.pairs : int(settings->appliance.pairsPerReading);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(opt.timeoutS);
+    const core::Time deadline = core::monotonicNow() + std::chrono::seconds(opt.timeoutS);
     const std::optional<double> actual =
         opt.actualCm > 0 ? std::optional<double>(opt.actualCm) : std::nullopt;
     int recorded = 0;
     std::string problem;
-    while (recorded < wanted && std::chrono::steady_clock::now() < deadline) {
+    while (recorded < wanted && core::monotonicNow() < deadline) {
         auto pair = (*stereo)->next(std::chrono::milliseconds(500));
         if (!pair) {
             problem = pair.error().message;

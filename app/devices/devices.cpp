@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Settings -> driver objects.
-#include "app/daemon/devices.h"
-
-#include <cstdlib>
+#include "app/devices/devices.h"
 
 #include <unistd.h>
 
@@ -17,20 +15,12 @@
 #include "drivers/lcd/hd44780_lcd.h"
 #include "drivers/lcd/terminal_display.h"
 
-namespace rangefinder::daemon {
+namespace rangefinder::devices {
 namespace {
 
-std::filesystem::path stateDir() {
-    if (const char* dir = std::getenv("STATE_DIRECTORY"); dir && *dir) {
-        std::string first(dir);
-        return first.substr(0, first.find(':')); // several directories are ':'-separated
-    }
-    return "/var/lib/rangefinder";
-}
-
 tl::expected<std::unique_ptr<drivers::FrameSource>, std::string>
-makeCamera(const config::CameraSettings& c, drivers::Side side) {
-    const std::string& device = side == drivers::Side::Left ? c.left : c.right;
+makeCamera(const config::CameraSettings& c, core::Side side) {
+    const std::string& device = side == core::Side::Left ? c.left : c.right;
     switch (c.source) {
     case config::CameraSource::Replay: {
         drivers::ReplaySettings s;
@@ -76,10 +66,10 @@ makeCamera(const config::CameraSettings& c, drivers::Side side) {
 
 tl::expected<std::unique_ptr<drivers::StereoSource>, std::string>
 makeStereo(const config::Config& config) {
-    auto left = makeCamera(config.cameras, drivers::Side::Left);
+    auto left = makeCamera(config.cameras, core::Side::Left);
     if (!left)
         return tl::unexpected(left.error());
-    auto right = makeCamera(config.cameras, drivers::Side::Right);
+    auto right = makeCamera(config.cameras, core::Side::Right);
     if (!right)
         return tl::unexpected(right.error());
     drivers::StereoSettings s;
@@ -143,13 +133,13 @@ std::unique_ptr<drivers::CharDisplay> makeDisplay(const config::Config& config) 
 std::filesystem::path historyPath(const config::Config& config) {
     if (!config.history.path.empty())
         return config.history.path;
-    return stateDir() / "history.db";
+    return history::defaultPath();
 }
 
 std::filesystem::path recordDir(const config::Config& config) {
     if (!config.record.dir.empty())
         return config.record.dir;
-    return stateDir() / "recordings";
+    return history::defaultPath().parent_path() / "recordings"; // beside the history
 }
 
-} // namespace rangefinder::daemon
+} // namespace rangefinder::devices

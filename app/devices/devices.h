@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The devices the settings ask for: the camera pair, the trigger sources, and the display.
-// Shared by the daemon and `rangefinder record`.
+// Shared by the daemon and `rangefinder record`, so both open the devices the same way.
 #pragma once
 
 #include <filesystem>
@@ -11,12 +11,11 @@
 #include <tl/expected.hpp>
 
 #include "app/config/config.h"
-#include "app/ranging/model.h"
 #include "drivers/camera/stereo_source.h"
 #include "drivers/gpio/button.h"
 #include "drivers/lcd/char_display.h"
 
-namespace rangefinder::daemon {
+namespace rangefinder::devices {
 
 // Both cameras (V4L2, libcamera or a replayed dataset) behind one StereoSource; nothing is
 // opened until it starts.
@@ -29,9 +28,9 @@ std::vector<std::unique_ptr<drivers::Button>> makeButtons(const config::Config& 
 // The HD44780 on I2C, the terminal stand-in, or nothing.
 std::unique_ptr<drivers::CharDisplay> makeDisplay(const config::Config& config);
 
-// Where the history and recordings go: the setting, else $STATE_DIRECTORY, else
-// /var/lib/rangefinder.
+// Where the history and recordings go: the setting, else $STATE_DIRECTORY (systemd's
+// StateDirectory=), else /var/lib/rangefinder.
 std::filesystem::path historyPath(const config::Config& config);
 std::filesystem::path recordDir(const config::Config& config);
 
-} // namespace rangefinder::daemon
+} // namespace rangefinder::devices
