@@ -8,27 +8,10 @@
 #include <sys/eventfd.h>
 #include <unistd.h>
 
-#include "app/log/log.h"
-#include "app/ranging/reading.h"
-#include "app/vision/target.h"
+#include "base/log/log.h"
 #include "drivers/camera/frame_convert.h"
 
 namespace rangefinder::daemon {
-namespace {
-
-std::chrono::nanoseconds steadyNow() {
-    return std::chrono::steady_clock::now().time_since_epoch();
-}
-
-vision::PixelFormat pixelFormat(drivers::PixelFormat f) {
-    return f == drivers::PixelFormat::Yuyv ? vision::PixelFormat::Yuyv : vision::PixelFormat::Bgr;
-}
-
-appliance::Side sideOf(drivers::Side s) {
-    return s == drivers::Side::Left ? appliance::Side::Left : appliance::Side::Right;
-}
-
-} // namespace
 
 CameraWorker::CameraWorker(std::unique_ptr<drivers::StereoSource> stereo,
                            const ranging::DistanceModel& model, WorkerSettings settings)
@@ -42,15 +25,14 @@ CameraWorker::~CameraWorker() {
     }
     if (stereo_)
         stereo_->stop();
-    if (eventFd_ >= 0)
-        ::close(eventFd_);
 }
 
 tl::expected<void, std::string> CameraWorker::run() {
-    eventFd_ = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
-    if (eventFd_ < 0)
+    const int fd = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
+    if (fd < 0)
         return tl::unexpected(std::string("eventfd: ") + std::strerror(errno));
-    heartbeat_ = steadyNow();
+    eventFd_ = drivers::UniqueFd(drivers::Sys::real(), fd);
+    heartbeat_ = core::monotonicNow();
     thread_ = std::jthread([this](std::stop_token stop) { loop(stop); });
     return {};
 }
@@ -69,7 +51,7 @@ void CameraWorker::stop() {
 
 std::vector<CameraEvent> CameraWorker::drain() {
     std::uint64_t count = 0;
-    [[maybe_unused]] const ssize_t n = ::read(eventFd_, &count, sizeof count);
+    [[maybe_unused]] const ssize_t n = ::read(eventFd_.get(), &count, sizeof count);
     std::lock_guard lock(mutex_);
     std::vector<CameraEvent> out(std::make_move_iterator(events_.begin()),
                                  std::make_move_iterator(events_.end()));
@@ -81,96 +63,110 @@ void CameraWorker::post(CameraEvent event) {
     {
         std::lock_guard lock(mutex_);
         // A loop that stopped reading must not make the thread eat the memory.
-        if (events_.size() > 256)
+        if (events_.size() >= settings_.maxWaiting)
             events_.pop_front();
         events_.push_back(std::move(event));
     }
     const std::uint64_t one = 1;
-    [[maybe_unused]] const ssize_t n = ::write(eventFd_, &one, sizeof one);
+    [[maybe_unused]] const ssize_t n = ::write(eventFd_.get(), &one, sizeof one);
 }
 
-void CameraWorker::lose(appliance::Side side, const std::string& why) {
-    const int i = side == appliance::Side::Left ? 0 : 1;
-    if (lost_[i])
+void CameraWorker::lose(core::Side side, const std::string& why) {
+    bool& lost = lost_[core::indexOf(side)];
+    if (lost)
         return;
-    lost_[i] = true;
-    log::get("Camera")->error("{} camera lost: {}", i == 0 ? "left" : "right", why);
+    lost = true;
+    log::get(log::Category::Camera)->error("{} camera lost: {}", core::toString(side), why);
     post(CameraLost{side, why});
 }
 
-void CameraWorker::back(appliance::Side side) {
-    const int i = side == appliance::Side::Left ? 0 : 1;
-    if (!lost_[i])
+void CameraWorker::back(core::Side side) {
+    bool& lost = lost_[core::indexOf(side)];
+    if (!lost)
         return;
-    lost_[i] = false;
-    log::get("Camera")->info("{} camera is back", i == 0 ? "left" : "right");
+    lost = false;
+    log::get(log::Category::Camera)->info("{} camera is back", core::toString(side));
     post(CameraBack{side});
 }
 
 void CameraWorker::loop(std::stop_token stop) {
-    auto logger = log::get("Camera");
-    vision::TargetDetector left(settings_.vision), right(settings_.vision);
-    std::chrono::nanoseconds lastPair = steadyNow();
+    ranging::PairMeter meter(model_, settings_.vision);
+    lastPair_ = core::monotonicNow();
     while (!stop.stop_requested()) {
-        heartbeat_ = steadyNow();
-        bool want;
-        {
-            std::unique_lock lock(mutex_);
-            want = wantStreaming_;
-            if (!want && !stereo_->running()) {
-                wake_.wait_for(lock, stop, std::chrono::milliseconds(500),
-                               [this] { return wantStreaming_; });
-                continue;
-            }
-        }
-        if (!want) {
-            stereo_->stop();
-            logger->info("cameras stopped (idle)");
-            continue;
-        }
-        if (!stereo_->running()) {
-            // The capture threads run even when a camera failed to open: that side then
-            // reports itself lost below and is retried like an unplugged one.
-            if (auto r = stereo_->start(); !r)
-                logger->warn("starting the cameras: {}", r.error().message);
-            else
-                logger->info("cameras streaming");
-            lastPair = steadyNow();
-        }
-        auto pair = stereo_->next(std::chrono::milliseconds(200));
-        if (!pair) {
-            const drivers::StereoError& e = pair.error();
-            if (e.kind == drivers::FrameErrorKind::Lost) {
-                if (e.side)
-                    lose(sideOf(*e.side), e.message);
-                else {
-                    lose(appliance::Side::Left, e.message);
-                    lose(appliance::Side::Right, e.message);
-                }
-            } else if (steadyNow() - lastPair > settings_.silentIsLost) {
-                const std::string why = "no frames for " +
-                                        std::to_string(settings_.silentIsLost.count()) +
-                                        " ms: " + e.message;
-                if (e.side)
-                    lose(sideOf(*e.side), why);
-            }
-            continue;
-        }
-        lastPair = steadyNow();
-        back(appliance::Side::Left);
-        back(appliance::Side::Right);
-        appliance::Sample sample;
-        const drivers::Frame& l = pair->left;
-        const drivers::Frame& r = pair->right;
-        sample.pair = ranging::measurePair(left.detect(l.image, pixelFormat(l.format)),
-                                           right.detect(r.image, pixelFormat(r.format)), model_);
-        sample.time = std::max(l.time, r.time);
-        sample.skew = pair->skew < std::chrono::nanoseconds(0) ? -pair->skew : pair->skew;
-        if (settings_.keepFrames)
-            sample.frames = std::make_shared<appliance::StereoFrames>(
-                appliance::StereoFrames{drivers::toBgr(l), drivers::toBgr(r)});
-        post(std::move(sample));
+        heartbeat_ = core::monotonicNow();
+        if (waitForWork(stop))
+            capture(meter);
     }
+}
+
+// Starts or stops the cameras as asked; false when there is nothing to capture this round.
+bool CameraWorker::waitForWork(std::stop_token stop) {
+    auto logger = log::get(log::Category::Camera);
+    bool want;
+    {
+        std::unique_lock lock(mutex_);
+        want = wantStreaming_;
+        if (!want && !stereo_->running()) {
+            wake_.wait_for(lock, stop, std::chrono::milliseconds(500),
+                           [this] { return wantStreaming_; });
+            return false;
+        }
+    }
+    if (!want) {
+        stereo_->stop();
+        logger->info("cameras stopped (idle)");
+        return false;
+    }
+    if (!stereo_->running()) {
+        // The capture threads run even when a camera failed to open: that side then
+        // reports itself lost and is retried like an unplugged one.
+        if (auto r = stereo_->start(); !r)
+            logger->warn("starting the cameras: {}", r.error().message);
+        else
+            logger->info("cameras streaming");
+        lastPair_ = core::monotonicNow();
+    }
+    return true;
+}
+
+void CameraWorker::capture(ranging::PairMeter& meter) {
+    auto pair = stereo_->next(std::chrono::milliseconds(200));
+    if (!pair) {
+        failed(pair.error());
+        return;
+    }
+    lastPair_ = core::monotonicNow();
+    back(core::Side::Left);
+    back(core::Side::Right);
+    post(sample(*pair, meter));
+}
+
+void CameraWorker::failed(const drivers::StereoError& e) {
+    if (e.kind == drivers::FrameErrorKind::Lost) {
+        if (e.side)
+            lose(*e.side, e.message);
+        else {
+            lose(core::Side::Left, e.message);
+            lose(core::Side::Right, e.message);
+        }
+    } else if (e.side && core::monotonicNow() - lastPair_ > settings_.silentIsLost) {
+        lose(*e.side, "no frames for " + std::to_string(settings_.silentIsLost.count()) +
+                          " ms: " + e.message);
+    }
+}
+
+appliance::Sample CameraWorker::sample(const drivers::StereoFrame& pair,
+                                       ranging::PairMeter& meter) const {
+    const drivers::Frame& l = pair.left;
+    const drivers::Frame& r = pair.right;
+    appliance::Sample s;
+    s.pair = meter.measure(l.image, l.format, r.image, r.format);
+    s.time = std::max(l.time, r.time);
+    s.skew = pair.skew < core::Time(0) ? -pair.skew : pair.skew;
+    if (settings_.keepFrames)
+        s.frames = std::make_shared<appliance::StereoFrames>(
+            appliance::StereoFrames{drivers::toBgr(l), drivers::toBgr(r)});
+    return s;
 }
 
 } // namespace rangefinder::daemon

@@ -1,45 +1,29 @@
 // SPDX-License-Identifier: Apache-2.0
-// The daemon's wiring and its event loop.
+// The daemon's parts, how they are made and wired to the event loop.
 #include "app/daemon/daemon.h"
 
 #include <cstdlib>
 #include <iostream>
-#include <optional>
 
 #include <unistd.h>
 
-#include "app/appliance/appliance.h"
-#include "app/config/config.h"
 #include "app/config/profile.h"
-#include "app/daemon/camera_worker.h"
-#include "app/daemon/devices.h"
-#include "app/daemon/event_loop.h"
-#include "app/daemon/history_store.h"
-#include "app/daemon/lcd_screen.h"
-#include "app/daemon/recorder.h"
-#include "app/daemon/service.h"
-#include "app/log/log.h"
+#include "app/daemon/scripted_press.h"
+#include "app/devices/devices.h"
 #include "app/version/version.h"
-#include "ui/glyphs.h"
+#include "base/log/log.h"
 
 namespace rangefinder::daemon {
 namespace {
 
 using namespace std::chrono_literals;
 
-constexpr int kBadConfig = 78;
-
-class NullScreen final : public appliance::Screen {
-public:
-    void show(const ui::Lines&) override {}
-};
-
 // In the demo, a very long press ends the program instead of powering the desktop off.
 class DemoPower final : public appliance::Power {
 public:
     explicit DemoPower(EventLoop& loop) : loop_(loop) {}
     void powerOff() override {
-        log::get("Appliance")->warn("very long press: the device would power off now");
+        log::get(log::Category::Appliance)->warn("very long press: the device would power off now");
         loop_.exit(0);
     }
 
@@ -47,293 +31,245 @@ private:
     EventLoop& loop_;
 };
 
-class Observer final : public appliance::Observer {
-public:
-    Observer(ServiceManager& service, bool journal) : service_(service), journal_(journal) {
-        if (const char* fd = std::getenv("RANGEFINDER_COMMITTED_FD"); fd && *fd)
-            committedFd_ = std::atoi(fd);
-    }
-    void reading(const appliance::Completed& r,
-                 const tl::expected<std::int64_t, appliance::SaveError>& saved) override {
-        if (saved && committedFd_ >= 0) {
-            const std::string line = std::to_string(*saved) + "\n";
-            [[maybe_unused]] const ssize_t n = ::write(committedFd_, line.data(), line.size());
-        }
-        logReading(r, saved, journal_);
-    }
-    void status(const std::string& text) override { service_.status(text); }
-
-private:
-    ServiceManager& service_;
-    bool journal_;
-    int committedFd_ = -1;
-};
-
-std::chrono::nanoseconds steadyNow() {
-    return std::chrono::steady_clock::now().time_since_epoch();
-}
-
-tl::expected<config::Config, std::string> loadSettings(const DaemonOptions& o) {
-    if (!o.config.empty())
-        return config::load(o.config);
-    std::error_code ec;
-    if (o.demo.empty() && std::filesystem::exists(config::kDefaultPath, ec))
-        return config::load(config::kDefaultPath);
-    return config::Config{};
-}
-
-// The screen as a person would read it, glyphs as their UTF-8 fallbacks.
-void printScreen(const ui::Lines& lines) {
-    for (const std::string& line : lines) {
-        std::string text;
-        for (const char c : line) {
-            std::string cell(1, c);
-            for (const ui::Glyph& g : ui::glyphs())
-                if (g.code == c)
-                    cell = std::string(g.fallback);
-            text += cell;
-        }
-        std::cout << "|" << text << "|\n";
-    }
-    std::cout.flush();
-}
-
-std::filesystem::path makeTempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "rangefinderd-XXXXXX").string();
-    if (!mkdtemp(pattern.data()))
-        return std::filesystem::temp_directory_path();
-    return pattern;
+std::string settingsName(const config::Config& c) {
+    return c.source.empty() ? std::string("default settings") : c.source.string();
 }
 
 } // namespace
 
-int runDaemon(const DaemonOptions& options) {
-    const bool journal = stderrIsJournal();
-    auto settings = loadSettings(options);
-    if (!settings) {
-        std::cerr << "rangefinderd: " << settings.error() << "\n";
-        return kBadConfig;
-    }
-    config::Config& cfg = *settings;
-    const bool demo = !options.demo.empty();
-    std::filesystem::path stateDir = options.stateDir;
-    if (demo) {
-        cfg.cameras.source = config::CameraSource::Replay;
-        cfg.cameras.dataset = options.demo.string();
-        cfg.lcd.driver = config::DisplayDriver::Terminal;
-        cfg.button.gpio = false;
-        cfg.button.keyboard = true;
-        if (stateDir.empty())
-            stateDir = makeTempDir();
-    }
-    if (!stateDir.empty()) {
-        std::filesystem::create_directories(stateDir);
-        if (cfg.history.path.empty())
-            cfg.history.path = (stateDir / "history.db").string();
-        if (cfg.record.dir.empty())
-            cfg.record.dir = (stateDir / "recordings").string();
-        if (cfg.button.socketPath.empty())
-            cfg.button.socketPath = (stateDir / "control.sock").string();
-    }
-    const char* envLevels = std::getenv(log::kLevelEnv);
-    std::string levels = envLevels && *envLevels ? envLevels : cfg.log.levels;
-    if (!log::validLevels(levels)) {
-        std::cerr << "rangefinderd: " << log::kLevelEnv << "=" << levels
-                  << " is not a level spec like \"info\" or \"warn,Camera=debug\"\n";
-        levels = cfg.log.levels;
-    }
-    log::configure(journal ? log::Sink::Journal : log::Sink::Stderr, levels);
-    auto logger = log::get("Appliance");
-    logger->info("rangefinderd {} starting ({})", version(),
-                 cfg.source.empty() ? std::string("default settings") : cfg.source.string());
+ReadingReporter::ReadingReporter(ServiceManager& service, bool journal)
+    : service_(service), journal_(journal) {
+    if (const char* fd = std::getenv("RANGEFINDER_COMMITTED_FD"); fd && *fd)
+        committedFd_ = std::atoi(fd);
+}
 
-    EventLoop loop;
-    if (auto r = loop.exitOnSignals(0); !r) { // before any thread starts
-        logger->critical("{}", r.error());
-        return 1;
+void ReadingReporter::reading(const appliance::Completed& r, const appliance::Saved& saved) {
+    if (saved && committedFd_ >= 0) {
+        const std::string line = std::to_string(*saved) + "\n";
+        [[maybe_unused]] const ssize_t n = ::write(committedFd_, line.data(), line.size());
     }
-    ServiceManager service;
-    Observer observer(service, journal);
+    logReading(r, saved, journal_);
+}
 
-    // The thesis' cubic, or the calibration profile the settings name ([ranging] profile).
-    auto model = config::makeModel(cfg);
-    if (!model) {
-        logger->critical("{}", model.error());
-        return kBadConfig;
+Daemon::Daemon(config::Config settings, bool demo)
+    : settings_(std::move(settings)), demo_(demo), reporter_(service_, stderrIsJournal()),
+      store_(config::effective(settings_)), recorder_(devices::recordDir(settings_)) {}
+
+Daemon::~Daemon() {
+    if (worker_)
+        worker_->stop();
+}
+
+tl::expected<std::unique_ptr<Daemon>, int> Daemon::create(config::Config settings, bool demo) {
+    std::unique_ptr<Daemon> d(new Daemon(std::move(settings), demo));
+    if (auto r = d->loop_.exitOnSignals(0); !r) { // before any thread starts
+        log::get(log::Category::Appliance)->critical("{}", r.error());
+        return tl::unexpected(kFailed);
     }
-    auto stereo = makeStereo(cfg);
-    if (!stereo) {
-        logger->critical("cameras: {}", stereo.error());
-        return kBadConfig;
-    }
-    WorkerSettings workerSettings;
-    workerSettings.vision = cfg.vision;
-    workerSettings.keepFrames = cfg.appliance.record;
-    CameraWorker worker(std::move(*stereo), **model, workerSettings);
-
-    std::unique_ptr<drivers::CharDisplay> display = makeDisplay(cfg);
-    std::optional<LcdScreen> lcd;
-    NullScreen noScreen;
-    if (display) {
-        lcd.emplace(*display);
-        lcd->open();
-    }
-
-    HistoryStore store(config::effective(cfg));
-    (void)store.open(historyPath(cfg));
-    DatasetRecorder recorder(recordDir(cfg));
-
-    LogindPower logind;
-    DemoPower demoPower(loop);
-
-    std::vector<std::unique_ptr<drivers::Button>> buttons = makeButtons(cfg);
-    if (auto r = worker.run(); !r) {
-        logger->critical("capture thread: {}", r.error());
-        return 1;
-    }
-
-    appliance::Appliance app(cfg.appliance, **model,
-                             appliance::Ports{steadyNow, worker,
-                                              lcd ? static_cast<appliance::Screen&>(*lcd)
-                                                  : static_cast<appliance::Screen&>(noScreen),
-                                              store, cfg.appliance.record ? &recorder : nullptr,
-                                              demo ? static_cast<appliance::Power&>(demoPower)
-                                                   : static_cast<appliance::Power&>(logind),
-                                              observer});
-
-    std::function<void()> schedule = [&] {
-        if (auto at = app.nextDeadline())
-            loop.at("appliance", *at, [&] {
-                app.tick();
-                schedule();
-            });
-        else
-            loop.cancel("appliance");
-    };
-
-    (void)loop.watch(worker.fd(), [&] {
-        for (CameraEvent& e : worker.drain()) {
-            if (auto* s = std::get_if<appliance::Sample>(&e))
-                app.onSample(std::move(*s));
-            else if (auto* lost = std::get_if<CameraLost>(&e))
-                app.onCameraLost(lost->side, lost->why);
-            else if (auto* back = std::get_if<CameraBack>(&e))
-                app.onCameraBack(back->side);
-        }
-        schedule();
+    return d->makeModel().and_then([&] { return d->makeCameras(); }).map([&] {
+        d->makeOutputs();
+        return std::move(d);
     });
+}
 
-    for (auto& button : buttons) {
-        auto blog = log::get("Button");
+// The thesis' cubic, or the calibration profile the settings name ([ranging] profile).
+tl::expected<void, int> Daemon::makeModel() {
+    auto model = config::makeModel(settings_);
+    if (!model) {
+        log::get(log::Category::Appliance)->critical("{}", model.error());
+        return tl::unexpected(kBadSettings);
+    }
+    model_ = std::move(*model);
+    log::get(log::Category::Ranging)
+        ->info("model {}, calibrated {}-{} cm", model_->name(), model_->span().minCm,
+               model_->span().maxCm);
+    return {};
+}
+
+tl::expected<void, int> Daemon::makeCameras() {
+    auto stereo = devices::makeStereo(settings_);
+    if (!stereo) {
+        log::get(log::Category::Appliance)->critical("cameras: {}", stereo.error());
+        return tl::unexpected(kBadSettings);
+    }
+    WorkerSettings worker;
+    worker.vision = settings_.vision;
+    worker.keepFrames = settings_.appliance.record;
+    worker_ = std::make_unique<CameraWorker>(std::move(*stereo), *model_, worker);
+    return {};
+}
+
+// The display, the history, the power-off, the triggers and the appliance over them; what
+// fails here is logged and retried or left out, never fatal.
+void Daemon::makeOutputs() {
+    display_ = devices::makeDisplay(settings_);
+    if (display_) {
+        lcd_.emplace(*display_);
+        lcd_->open(); // a failure is logged and retried
+    }
+    (void)store_.open(devices::historyPath(settings_)); // without it, readings say why
+    if (demo_)
+        demoPower_ = std::make_unique<DemoPower>(loop_);
+    buttons_ = devices::makeButtons(settings_);
+    app_.emplace(settings_.appliance, *model_,
+                 appliance::Ports{core::monotonicNow, *worker_, screen(), store_,
+                                  settings_.appliance.record ? &recorder_ : nullptr, power(),
+                                  reporter_});
+}
+
+appliance::Screen& Daemon::screen() {
+    return lcd_ ? static_cast<appliance::Screen&>(*lcd_) : noScreen_;
+}
+
+appliance::Power& Daemon::power() {
+    return demoPower_ ? *demoPower_ : static_cast<appliance::Power&>(logind_);
+}
+
+int Daemon::run() {
+    if (auto r = start(); !r) {
+        log::get(log::Category::Appliance)->critical("{}", r.error());
+        return kFailed;
+    }
+    app_->start();
+    schedule();
+    service_.ready("Starting");
+    const int code = loop_.run();
+    service_.stopping();
+    log::get(log::Category::Appliance)->info("rangefinderd stopping");
+    worker_->stop();
+    return code;
+}
+
+tl::expected<void, std::string> Daemon::start() {
+    if (auto r = worker_->run(); !r)
+        return tl::unexpected("capture thread: " + r.error());
+    return watchCameras().and_then([&] { return watchButtons(); }).and_then([&] {
+        return armTimers();
+    });
+}
+
+tl::expected<void, std::string> Daemon::watchCameras() {
+    // Without this watch the daemon would say READY and never see a frame.
+    return loop_.watch(worker_->fd(), [this] { onCameraEvents(); }).map_error([](std::string e) {
+        return "watching the capture thread: " + e;
+    });
+}
+
+void Daemon::onCameraEvents() {
+    for (CameraEvent& e : worker_->drain()) {
+        if (auto* s = std::get_if<appliance::Sample>(&e))
+            app_->onSample(std::move(*s));
+        else if (auto* lost = std::get_if<CameraLost>(&e))
+            app_->onCameraLost(lost->side, lost->why);
+        else if (auto* back = std::get_if<CameraBack>(&e))
+            app_->onCameraBack(back->side);
+    }
+    schedule();
+}
+
+// A trigger that does not open is logged and left out; one that opened is watched.
+tl::expected<void, std::string> Daemon::watchButtons() {
+    auto logger = log::get(log::Category::Button);
+    for (auto& button : buttons_) {
         if (auto r = button->open(); !r) {
-            blog->error("{}: {}", button->name(), r.error());
+            logger->error("{}: {}", button->name(), r.error().message);
             continue;
         }
-        blog->info("trigger: {}", button->name());
+        logger->info("trigger: {}", button->name());
         drivers::Button* b = button.get();
-        (void)loop.watch(b->fd(), [&app, &schedule, b, blog] {
+        auto watched = loop_.watch(b->fd(), [this, b, logger] {
             auto events = b->read();
             if (!events) {
-                blog->warn("{}: {}", b->name(), events.error());
+                logger->warn("{}: {}", b->name(), events.error().message);
                 return;
             }
-            for (const drivers::ButtonEvent& ev : *events)
-                app.onEdge(ev);
+            for (const core::ButtonEvent& ev : *events)
+                app_->onEdge(ev);
             schedule();
         });
+        if (!watched)
+            return tl::unexpected("watching " + b->name() + ": " + watched.error());
     }
+    return {};
+}
 
-    // Keep-alives only while the capture thread goes round its loop.
-    const auto stall = std::chrono::seconds(cfg.service.stallS);
-    std::function<void()> watchdog;
-    if (auto every = service.keepAliveInterval()) {
-        watchdog = [&, every] {
-            const auto age = steadyNow() - worker.heartbeat();
-            if (age < stall)
-                service.keepAlive();
-            else
-                log::get("Camera")->error(
-                    "capture thread silent for {} ms: withholding the watchdog keep-alive",
+tl::expected<void, std::string> Daemon::armTimers() {
+    tl::expected<void, std::string> armed;
+    if (auto every = service_.keepAliveInterval())
+        armed = loop_.every("watchdog", *every, [this] { keepAlive(); });
+    return armed
+        .and_then([&] {
+            return loop_.every("housekeeping", 1s, [this] {
+                if (lcd_)
+                    lcd_->retry();
+            });
+        })
+        .and_then([&] {
+            return loop_.every("history", settings_.history.retry, [this] { store_.retry(); });
+        });
+}
+
+// Keep-alives only while the capture thread goes round its loop.
+void Daemon::keepAlive() {
+    const core::Time age = core::monotonicNow() - worker_->heartbeat();
+    if (age < std::chrono::seconds(settings_.service.stallS))
+        service_.keepAlive();
+    else
+        log::get(log::Category::Camera)
+            ->error("capture thread silent for {} ms: withholding the watchdog keep-alive",
                     std::chrono::duration_cast<std::chrono::milliseconds>(age).count());
-            loop.at("watchdog", monotonicNow() + *every, watchdog);
-        };
-        loop.at("watchdog", monotonicNow() + *every, watchdog);
-    }
-    std::function<void()> housekeeping = [&] {
-        if (lcd)
-            lcd->retry();
-        loop.at("housekeeping", monotonicNow() + 1s, housekeeping);
-    };
-    loop.at("housekeeping", monotonicNow() + 1s, housekeeping);
-    std::function<void()> retrySaves = [&] {
-        store.retry();
-        loop.at("history", monotonicNow() + cfg.history.retry, retrySaves);
-    };
-    loop.at("history", monotonicNow() + cfg.history.retry, retrySaves);
+}
 
-    // The demo's single press, once a reading can be taken from the ring.
-    const bool pressOnce = options.pressOnce || (demo && !isatty(STDIN_FILENO));
-    int result = 0;
-    std::function<void()> demoStep;
-    std::optional<Time> readySince;
-    bool pressed = false;
-    if (pressOnce) {
-        result = 1;
-        const auto aimed = std::chrono::duration_cast<Time>(std::chrono::duration<double>(
-            double(cfg.appliance.pairsPerReading) / (cfg.cameras.fps > 0 ? cfg.cameras.fps : 30)));
-        const auto giveUp = monotonicNow() + 30s;
-        demoStep = [&, aimed, giveUp] {
-            const Time now = monotonicNow();
-            if (!pressed && app.state() == appliance::State::Ready) {
-                readySince = readySince.value_or(now);
-                if (now - *readySince >= aimed + 200ms) { // the ring holds a reading's pairs
-                    const auto t = steadyNow();
-                    app.onEdge({drivers::Edge::Pressed, t});
-                    app.onEdge({drivers::Edge::Released, t + 100ms});
-                    schedule();
-                    pressed = true;
-                }
-            } else if (pressed && app.state() == appliance::State::Showing) {
-                if (cfg.lcd.driver != config::DisplayDriver::Terminal) // it printed it already
-                    printScreen(app.screen());
-                result = 0;
-                loop.exit(0);
-                return;
-            }
-            if (now > giveUp) {
-                logger->error("no reading within 30 s (state {})", toString(app.state()));
-                loop.exit(1);
-                return;
-            }
-            loop.at("demo", now + 50ms, demoStep);
-        };
-        loop.at("demo", monotonicNow() + 50ms, demoStep);
+void Daemon::schedule() {
+    const auto next = app_->nextDeadline();
+    if (!next) {
+        loop_.cancel("appliance");
+        return;
     }
-
-    std::function<void()> soak;
-    if (options.soakMs > 0) {
-        const auto every = std::chrono::milliseconds(options.soakMs);
-        soak = [&, every] {
-            if (app.state() == appliance::State::Ready ||
-                app.state() == appliance::State::Showing) {
-                const auto t = steadyNow();
-                app.onEdge({drivers::Edge::Pressed, t});
-                app.onEdge({drivers::Edge::Released, t + 50ms});
-                schedule();
-            }
-            loop.at("soak", monotonicNow() + every, soak);
-        };
-        loop.at("soak", monotonicNow() + every, soak);
+    if (auto r = loop_.at("appliance", *next,
+                          [this] {
+                              app_->tick();
+                              schedule();
+                          });
+        !r) {
+        log::get(log::Category::Appliance)->critical("appliance timer: {}", r.error());
+        loop_.exit(kFailed);
     }
+}
 
-    app.start();
+void Daemon::press(core::Time hold) {
+    const core::Time t = core::monotonicNow();
+    app_->onEdge({core::Edge::Pressed, t});
+    app_->onEdge({core::Edge::Released, t + hold});
     schedule();
-    service.ready("Starting");
-    const int code = loop.run();
-    service.stopping();
-    logger->info("rangefinderd stopping");
-    worker.stop();
-    return pressOnce ? (code != 0 ? code : result) : code;
+}
+
+int runDaemon(const DaemonOptions& options) {
+    auto settings = daemonSettings(options);
+    if (!settings) {
+        std::cerr << "rangefinderd: " << settings.error() << "\n";
+        return kBadSettings;
+    }
+    configureLog(*settings);
+    log::get(log::Category::Appliance)
+        ->info("rangefinderd {} starting ({})", version(), settingsName(*settings));
+    const bool demo = !options.demo.empty();
+    auto daemon = Daemon::create(std::move(*settings), demo);
+    if (!daemon)
+        return daemon.error();
+    std::optional<PressOnce> once;
+    std::optional<Soak> soak;
+    tl::expected<void, std::string> scripted;
+    if (options.pressOnce || (demo && !isatty(STDIN_FILENO)))
+        scripted = once.emplace(**daemon).start();
+    if (scripted && options.soakMs > 0)
+        scripted = soak.emplace(**daemon, std::chrono::milliseconds(options.soakMs)).start();
+    if (!scripted) {
+        log::get(log::Category::Appliance)->critical("scripted presses: {}", scripted.error());
+        return kFailed;
+    }
+    const int code = (*daemon)->run();
+    return once && code == 0 ? once->result() : code;
 }
 
 } // namespace rangefinder::daemon

@@ -23,19 +23,19 @@ std::string err(const char* what, int r) {
     return std::string(what) + ": " + std::strerror(-r);
 }
 
-} // namespace
-
-Time monotonicNow() {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec);
+uint64_t microseconds(core::Time t) {
+    return static_cast<uint64_t>(
+        std::max<int64_t>(0, std::chrono::duration_cast<std::chrono::microseconds>(t).count()));
 }
+
+} // namespace
 
 struct EventLoop::Impl {
     sd_event* event = nullptr;
     struct Callback {
         std::function<void()> fn;
         SourcePtr source;
+        core::Time interval{0}; // a periodic timer's; 0 for a one-shot
     };
     std::vector<std::unique_ptr<Callback>> watches;
     std::map<std::string, std::unique_ptr<Callback>> timers;
@@ -46,9 +46,34 @@ struct EventLoop::Impl {
         static_cast<Callback*>(user)->fn();
         return 0;
     }
-    static int onTime(sd_event_source*, uint64_t, void* user) {
-        static_cast<Callback*>(user)->fn();
+    static int onTime(sd_event_source* source, uint64_t, void* user) {
+        auto* cb = static_cast<Callback*>(user);
+        if (cb->interval.count() > 0) { // re-armed first, so the callback may cancel it
+            sd_event_source_set_time(source, microseconds(core::monotonicNow() + cb->interval));
+            sd_event_source_set_enabled(source, SD_EVENT_ONESHOT);
+        }
+        // A copy: the callback may re-arm its own timer, which replaces cb->fn.
+        const std::function<void()> fn = cb->fn;
+        fn();
         return 0;
+    }
+
+    tl::expected<Callback*, std::string> timer(const std::string& name, core::Time when) {
+        auto& slot = timers[name];
+        if (slot) {
+            sd_event_source_set_time(slot->source.get(), microseconds(when));
+            return slot.get();
+        }
+        slot = std::make_unique<Callback>();
+        sd_event_source* s = nullptr;
+        const int r = sd_event_add_time(event, &s, CLOCK_MONOTONIC, microseconds(when), 1000,
+                                        &onTime, slot.get());
+        if (r < 0) {
+            timers.erase(name);
+            return tl::unexpected(err("sd_event_add_time", r));
+        }
+        slot->source.reset(s);
+        return slot.get();
     }
 };
 
@@ -77,27 +102,22 @@ tl::expected<void, std::string> EventLoop::watch(int fd, std::function<void()> r
     return {};
 }
 
-tl::expected<void, std::string> EventLoop::at(const std::string& name, Time when,
+tl::expected<void, std::string> EventLoop::at(const std::string& name, core::Time when,
                                               std::function<void()> due) {
-    const uint64_t usec = static_cast<uint64_t>(
-        std::max<int64_t>(0, std::chrono::duration_cast<std::chrono::microseconds>(when).count()));
-    auto& slot = impl_->timers[name];
-    if (!slot) {
-        slot = std::make_unique<Impl::Callback>();
-        sd_event_source* s = nullptr;
-        const int r = sd_event_add_time(impl_->event, &s, CLOCK_MONOTONIC, usec, 1000,
-                                        &Impl::onTime, slot.get());
-        if (r < 0) {
-            impl_->timers.erase(name);
-            return tl::unexpected(err("sd_event_add_time", r));
-        }
-        slot->source.reset(s);
-    } else {
-        sd_event_source_set_time(slot->source.get(), usec);
-    }
-    slot->fn = std::move(due);
-    sd_event_source_set_enabled(slot->source.get(), SD_EVENT_ONESHOT);
-    return {};
+    return impl_->timer(name, when).map([&](Impl::Callback* cb) {
+        cb->fn = std::move(due);
+        cb->interval = core::Time{0};
+        sd_event_source_set_enabled(cb->source.get(), SD_EVENT_ONESHOT);
+    });
+}
+
+tl::expected<void, std::string> EventLoop::every(const std::string& name, core::Time interval,
+                                                 std::function<void()> due) {
+    return impl_->timer(name, core::monotonicNow() + interval).map([&](Impl::Callback* cb) {
+        cb->fn = std::move(due);
+        cb->interval = interval;
+        sd_event_source_set_enabled(cb->source.get(), SD_EVENT_ONESHOT);
+    });
 }
 
 void EventLoop::cancel(const std::string& name) {

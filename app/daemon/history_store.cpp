@@ -4,17 +4,12 @@
 
 #include <chrono>
 
-#include "app/log/log.h"
+#include "app/history/timestamp.h"
 #include "app/ranging/status.h"
+#include "base/log/log.h"
 
 namespace rangefinder::daemon {
 namespace {
-
-std::int64_t unixMsNow() {
-    return std::chrono::duration_cast<std::chrono::milliseconds>(
-               std::chrono::system_clock::now().time_since_epoch())
-        .count();
-}
 
 appliance::SaveError toSaveError(const history::HistoryError& e) {
     return {e.kind == history::HistoryError::Kind::Full ? appliance::SaveFailure::DiskFull
@@ -56,11 +51,8 @@ history::HistoryRecord toRecord(const appliance::Completed& done, std::int64_t u
             rec.right.cy = ry * k;
         }
     }
-    double skew = 0;
-    for (const appliance::Sample& s : done.samples)
-        skew = std::max(skew, std::chrono::duration<double, std::milli>(s.skew).count());
-    if (!done.samples.empty())
-        rec.skewMs = skew;
+    if (const auto skew = done.largestSkew())
+        rec.skewMs = core::inMilliseconds(*skew);
     rec.latencyMs = latencyMs;
     rec.model = done.method;
     rec.config = config;
@@ -68,10 +60,10 @@ history::HistoryRecord toRecord(const appliance::Completed& done, std::int64_t u
 }
 
 tl::expected<void, std::string> HistoryStore::open(const std::filesystem::path& path) {
-    auto logger = log::get("History");
+    auto logger = log::get(log::Category::History);
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
-    auto opened = history::openRecovering(path, unixMsNow(), true);
+    auto opened = history::openRecovering(path, history::nowUnixMs(), true);
     if (!opened) {
         unavailable_ = opened.error().message;
         logger->error("{}; readings will not be saved", unavailable_);
@@ -90,12 +82,12 @@ tl::expected<std::int64_t, appliance::SaveError>
 HistoryStore::save(const appliance::Completed& done) {
     if (!history_)
         return tl::unexpected(appliance::SaveError{appliance::SaveFailure::Other, unavailable_});
-    const auto sinceTrigger = std::chrono::steady_clock::now().time_since_epoch() - done.pressedAt;
-    const double latencyMs = std::chrono::duration<double, std::milli>(sinceTrigger).count();
-    auto id = backlog_.append(*history_, toRecord(done, unixMsNow(), latencyMs, config_));
+    auto id =
+        backlog_.append(*history_, toRecord(done, history::nowUnixMs(),
+                                            core::inMilliseconds(done.pressToResult()), config_));
     if (!id) {
-        log::get("History")->error("reading not saved ({} waiting): {}", backlog_.waiting(),
-                                   id.error().message);
+        log::get(log::Category::History)
+            ->error("reading not saved ({} waiting): {}", backlog_.waiting(), id.error().message);
         return tl::unexpected(toSaveError(id.error()));
     }
     return *id;
@@ -105,7 +97,7 @@ void HistoryStore::retry() {
     if (!history_ || backlog_.waiting() == 0)
         return;
     if (auto saved = backlog_.flush(*history_); saved && *saved > 0)
-        log::get("History")->info("saved {} waiting reading(s)", *saved);
+        log::get(log::Category::History)->info("saved {} waiting reading(s)", *saved);
 }
 
 } // namespace rangefinder::daemon

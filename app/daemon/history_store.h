@@ -24,7 +24,7 @@ public:
 
     // Opens (or creates) the database; a damaged one is moved aside and a fresh one started.
     // Without a usable database the daemon still measures; save() then says why not.
-    tl::expected<void, std::string> open(const std::filesystem::path& path);
+    [[nodiscard]] tl::expected<void, std::string> open(const std::filesystem::path& path);
 
     tl::expected<std::int64_t, appliance::SaveError> save(const appliance::Completed& r) override;
 

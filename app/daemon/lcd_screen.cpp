@@ -2,19 +2,19 @@
 // LCD updates with logged, retried errors.
 #include "app/daemon/lcd_screen.h"
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 #include "ui/glyphs.h"
 
 namespace rangefinder::daemon {
 
 bool LcdScreen::open() {
     if (auto r = display_.open(); !r) {
-        report(r.error());
+        report(r.error().message);
         return false;
     }
     for (const ui::Glyph& g : ui::glyphs())
         if (auto r = display_.defineGlyph(g.code, g.rows, g.fallback); !r) {
-            report(r.error());
+            report(r.error().message);
             return false;
         }
     opened_ = true;
@@ -35,21 +35,22 @@ bool LcdScreen::write() {
     if (!opened_ && !open())
         return false;
     if (auto r = display_.show(lines_); !r) {
-        report(r.error());
+        report(r.error().message);
         return false;
     }
     if (failing_)
-        log::get("Lcd")->info("{}: display works again", display_.name());
+        log::get(log::Category::Lcd)->info("{}: display works again", display_.name());
     failing_ = false;
     return true;
 }
 
 void LcdScreen::report(const std::string& error) {
     ++errors_;
-    const auto now = std::chrono::steady_clock::now();
+    const core::Time now = core::monotonicNow();
     // The first error of a spell, then at most one a minute: a dead LCD must not flood.
     if (!failing_ || !lastReport_ || now - *lastReport_ > std::chrono::minutes(1)) {
-        log::get("Lcd")->error("LCD/I2C error: {} ({} so far; retrying)", error, errors_);
+        log::get(log::Category::Lcd)
+            ->error("LCD/I2C error: {} ({} so far; retrying)", error, errors_);
         lastReport_ = now;
     }
     failing_ = true;

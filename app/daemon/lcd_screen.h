@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "app/appliance/ports.h"
+#include "base/core/clock.h"
 #include "drivers/lcd/char_display.h"
 
 namespace rangefinder::daemon {
@@ -33,7 +34,13 @@ private:
     bool opened_ = false;
     bool failing_ = false;
     std::uint64_t errors_ = 0;
-    std::optional<std::chrono::steady_clock::time_point> lastReport_;
+    std::optional<core::Time> lastReport_;
+};
+
+// The appliance's Screen when the settings ask for no display ([lcd] driver = "none").
+class NullScreen final : public appliance::Screen {
+public:
+    void show(const ui::Lines&) override {}
 };
 
 } // namespace rangefinder::daemon

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <ctime>
 
-#include "app/log/log.h"
 #include "app/ranging/status.h"
+#include "base/log/log.h"
 #include "drivers/camera/dataset.h"
 
 namespace rangefinder::daemon {
@@ -25,7 +25,7 @@ tl::expected<std::string, std::string> DatasetRecorder::record(const appliance::
             1000));
     auto writer = drivers::DatasetWriter::open(dir_ / name, {"distance_cm", "status"});
     if (!writer) {
-        log::get("Appliance")->error("recording: {}", writer.error());
+        log::get(log::Category::Appliance)->error("recording: {}", writer.error());
         return tl::unexpected(writer.error());
     }
     for (const appliance::Sample& s : done.samples) {
@@ -37,11 +37,12 @@ tl::expected<std::string, std::string> DatasetRecorder::record(const appliance::
         if (auto added = writer->add(s.frames->left, s.frames->right, std::nullopt,
                                      {distance, std::string(ranging::toString(s.pair.status))});
             !added) {
-            log::get("Appliance")->error("recording: {}", added.error());
+            log::get(log::Category::Appliance)->error("recording: {}", added.error());
             return tl::unexpected(added.error());
         }
     }
-    log::get("Appliance")->info("recorded {} pairs in {}", writer->rows(), writer->dir().string());
+    log::get(log::Category::Appliance)
+        ->info("recorded {} pairs in {}", writer->rows(), writer->dir().string());
     return writer->dir().string();
 }
 

@@ -3,17 +3,19 @@
 #include "app/daemon/service.h"
 
 #include <cinttypes>
+#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 #include <sys/stat.h>
+#include <sys/uio.h>
 #include <systemd/sd-bus.h>
 #include <systemd/sd-daemon.h>
 #include <systemd/sd-journal.h>
 #include <unistd.h>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 
 namespace rangefinder::daemon {
 
@@ -56,43 +58,70 @@ bool stderrIsJournal() {
     return fstat(STDERR_FILENO, &st) == 0 && st.st_dev == dev && st.st_ino == ino;
 }
 
-void logReading(const appliance::Completed& done,
-                const tl::expected<std::int64_t, appliance::SaveError>& saved, bool journal) {
+namespace {
+
+__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
+    char text[256];
+    va_list args;
+    va_start(args, fmt);
+    std::vsnprintf(text, sizeof text, fmt, args);
+    va_end(args);
+    return text;
+}
+
+} // namespace
+
+std::string readingMessage(const appliance::Completed& done, const appliance::Saved& saved) {
     const ranging::Reading& r = done.reading;
     const std::string status(ranging::toString(r.status));
-    const double latencyMs =
-        std::chrono::duration<double, std::milli>(done.shownAt - done.pressedAt).count();
-    double skewMs = 0;
-    for (const auto& s : done.samples)
-        skewMs = std::max(skewMs, std::chrono::duration<double, std::milli>(s.skew).count());
-    const double distance = r.distanceCm.value_or(-1);
-    const long long id = saved ? static_cast<long long>(*saved) : -1;
-    char text[256];
+    const double latencyMs = core::inMilliseconds(done.pressToScreen());
+    const char* notSaved = saved ? "" : " NOT SAVED";
     if (r.distanceCm)
-        std::snprintf(text, sizeof text,
-                      "reading %s %.2f cm +-%.2f (s/sqrt(n)) n=%zu/%zu latency %.1f ms%s",
-                      status.c_str(), distance, r.distance.standardError, r.measured, r.pairs,
-                      latencyMs, saved ? "" : " NOT SAVED");
-    else
-        std::snprintf(text, sizeof text, "reading %s n=%zu latency %.1f ms%s", status.c_str(),
-                      r.pairs, latencyMs, saved ? "" : " NOT SAVED");
+        return format("reading %s %.2f cm +-%.2f (s/sqrt(n)) n=%zu/%zu latency %.1f ms%s",
+                      status.c_str(), *r.distanceCm, r.distance.standardError, r.measured, r.pairs,
+                      latencyMs, notSaved);
+    return format("reading %s n=%zu latency %.1f ms%s", status.c_str(), r.pairs, latencyMs,
+                  notSaved);
+}
+
+std::vector<std::string> journalFields(const appliance::Completed& done,
+                                       const appliance::Saved& saved) {
+    const ranging::Reading& r = done.reading;
+    const double skewMs = core::inMilliseconds(done.largestSkew().value_or(core::Time{0}));
+    const long long id = saved ? static_cast<long long>(*saved) : -1;
+    return {"MESSAGE=" + readingMessage(done, saved),
+            format("PRIORITY=%d", saved ? 6 : 4),
+            "RANGEFINDER_EVENT=reading",
+            "RANGEFINDER_STATUS=" + std::string(ranging::toString(r.status)),
+            format("RANGEFINDER_DISTANCE_CM=%.3f", r.distanceCm.value_or(-1)),
+            format("RANGEFINDER_STDDEV_CM=%.4f", r.distance.stddev),
+            format("RANGEFINDER_STDERR_CM=%.4f", r.distance.standardError),
+            format("RANGEFINDER_PAIRS=%zu", r.pairs),
+            format("RANGEFINDER_MEASURED=%zu", r.measured),
+            format("RANGEFINDER_LEFT_AREA=%.1f", r.leftArea.mean),
+            format("RANGEFINDER_RIGHT_AREA=%.1f", r.rightArea.mean),
+            format("RANGEFINDER_LATENCY_MS=%.2f", core::inMilliseconds(done.pressToScreen())),
+            format("RANGEFINDER_SKEW_MS=%.2f", skewMs),
+            "RANGEFINDER_METHOD=" + done.method,
+            format("RANGEFINDER_CONTINUOUS=%d", done.continuous() ? 1 : 0),
+            format("RANGEFINDER_HISTORY_ID=%lld", id)};
+}
+
+void logReading(const appliance::Completed& done, const appliance::Saved& saved, bool journal) {
     if (!journal) {
-        log::get("Appliance")->info("{}", text);
+        log::get(log::Category::Appliance)->info("{}", readingMessage(done, saved));
         return;
     }
-    sd_journal_send("MESSAGE=%s", text, "PRIORITY=%d", saved ? 6 : 4, "RANGEFINDER_EVENT=reading",
-                    "RANGEFINDER_STATUS=%s", status.c_str(), "RANGEFINDER_DISTANCE_CM=%.3f",
-                    distance, "RANGEFINDER_STDDEV_CM=%.4f", r.distance.stddev,
-                    "RANGEFINDER_STDERR_CM=%.4f", r.distance.standardError, "RANGEFINDER_PAIRS=%zu",
-                    r.pairs, "RANGEFINDER_MEASURED=%zu", r.measured, "RANGEFINDER_LEFT_AREA=%.1f",
-                    r.leftArea.mean, "RANGEFINDER_RIGHT_AREA=%.1f", r.rightArea.mean,
-                    "RANGEFINDER_LATENCY_MS=%.2f", latencyMs, "RANGEFINDER_SKEW_MS=%.2f", skewMs,
-                    "RANGEFINDER_METHOD=%s", done.method.c_str(), "RANGEFINDER_CONTINUOUS=%d",
-                    done.continuous ? 1 : 0, "RANGEFINDER_HISTORY_ID=%lld", id, nullptr);
+    const std::vector<std::string> fields = journalFields(done, saved);
+    std::vector<iovec> iov;
+    iov.reserve(fields.size());
+    for (const std::string& f : fields)
+        iov.push_back({const_cast<char*>(f.data()), f.size()});
+    sd_journal_sendv(iov.data(), static_cast<int>(iov.size()));
 }
 
 void LogindPower::powerOff() {
-    auto logger = log::get("Appliance");
+    auto logger = log::get(log::Category::Appliance);
     sd_bus* bus = nullptr;
     int r = sd_bus_open_system(&bus);
     if (r < 0) {

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/appliance/ports.h"
 
@@ -34,11 +35,16 @@ private:
 // reading entries go to journald with fields.
 bool stderrIsJournal();
 
-// One entry per reading: MESSAGE plus RANGEFINDER_* fields (distance, spread, areas,
-// centroids, status, latency from the trigger to the LCD, pair skew, history id). To the
-// journal with fields, or as one line on stderr.
-void logReading(const appliance::Completed& reading,
-                const tl::expected<std::int64_t, appliance::SaveError>& saved, bool journal);
+// The journal entry of a reading: MESSAGE plus RANGEFINDER_* fields (status, distance,
+// spread, pairs, areas, latency from the trigger to the LCD, pair skew, method, continuous,
+// history id or -1), each "KEY=value".
+std::vector<std::string> journalFields(const appliance::Completed& reading,
+                                       const appliance::Saved& saved);
+// Its MESSAGE: "reading ok 32.58 cm +-0.02 (s/sqrt(n)) n=10/10 latency 12.3 ms".
+std::string readingMessage(const appliance::Completed& reading, const appliance::Saved& saved);
+
+// One entry per reading: to the journal with its fields, or as the message on stderr.
+void logReading(const appliance::Completed& reading, const appliance::Saved& saved, bool journal);
 
 // Asks logind to power off (org.freedesktop.login1.Manager.PowerOff, non-interactive);
 // the polkit rule in systemd/ lets the service's user do that and nothing more.
