@@ -18,6 +18,7 @@ option(RANGEFINDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSa
 option(BUILD_TESTING "Build the tests" ON)
 
 include(GNUInstallDirs)
+include(cmake/layers.cmake)
 if(BUILD_TESTING)
     enable_testing()
 endif()
@@ -44,8 +45,8 @@ find_package(tl-expected 1.0 REQUIRED)
 # Each folder is one library (or program) with its own CMakeLists.txt; a folder that does
 # not exist yet is simply not built.
 set(RANGEFINDER_FOLDERS
-    app/version app/log app/vision app/ranging app/config app/history app/appliance
-    ui drivers/sys drivers/camera drivers/gpio drivers/lcd
+    base/core base/log app/version app/vision app/ranging app/config app/history app/appliance
+    ui drivers/sys drivers/camera drivers/gpio drivers/lcd app/devices
     app/cli app/daemon systemd enclosure_cad)
 foreach(folder IN LISTS RANGEFINDER_FOLDERS)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
@@ -56,3 +57,4 @@ endforeach()
 if(BUILD_TESTING)
     add_subdirectory(tests)
 endif()
+rangefinder_write_links(${PROJECT_BINARY_DIR}/layer_links.txt)

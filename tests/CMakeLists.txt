@@ -6,6 +6,12 @@ include(GoogleTest)
 
 set(RANGEFINDER_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# The tests see the whole tests/ tree (`#include "tests/unit/support/synth.h"`), and the
+# product's headers only through the libraries they link, as the product does.
+add_library(rangefinder_test_tree INTERFACE)
+rangefinder_expose(rangefinder_test_tree FOLDER tests)
+link_libraries(rangefinder_test_tree) # every target below
+
 # rangefinder_add_gtest(<name> SOURCES ... [LIBS ...] [LABELS ...])
 # One GoogleTest binary; every TEST in it becomes a ctest entry carrying LABELS (default unit).
 function(rangefinder_add_gtest name)
@@ -28,6 +34,16 @@ set_tests_properties(format PROPERTIES LABELS lint)
 add_test(NAME spdx COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_spdx.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(spdx PROPERTIES LABELS lint)
+# The layers: every #include and link against docs/architecture.md's tables, and the check's
+# own test on a fixture that crosses its table.
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py
+                 --root ${PROJECT_SOURCE_DIR} --links ${PROJECT_BINARY_DIR}/layer_links.txt)
+add_test(NAME layers_check_finds_crossings
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers_test.sh)
+add_test(NAME diagrams COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_diagrams.sh)
+set_tests_properties(layers layers_check_finds_crossings diagrams PROPERTIES LABELS lint)
 
 file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT test_lists)

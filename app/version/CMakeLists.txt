@@ -11,4 +11,4 @@ add_custom_target(rangefinder_version_source
     COMMENT "rangefinder version from git describe" VERBATIM)
 add_library(rangefinder_version STATIC ${version_source})
 add_dependencies(rangefinder_version rangefinder_version_source)
-target_include_directories(rangefinder_version PUBLIC ${PROJECT_SOURCE_DIR})
+rangefinder_expose(rangefinder_version)

@@ -5,7 +5,6 @@
 find_package(CLI11 REQUIRED)
 
 add_library(rangefinder_kill_loop kill_loop.cpp)
-target_include_directories(rangefinder_kill_loop PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_kill_loop PUBLIC rangefinder_history)
 
 add_executable(kill_loop kill_loop_main.cpp)

@@ -4,7 +4,6 @@
 find_package(tl-expected REQUIRED)
 
 add_library(rig_v4l2 STATIC tools/v4l2_node.cpp)
-target_include_directories(rig_v4l2 PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rig_v4l2 PUBLIC rangefinder_sys tl::expected)
 
 # The feeder links no OpenCV (it starts in a fraction of a second in the guest); the

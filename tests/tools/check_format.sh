@@ -4,7 +4,7 @@
 # of it; with --fix, formats them in place instead.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-mapfile -t files < <(find app drivers ui tests -type f \( -name '*.cpp' -o -name '*.h' \) \
+mapfile -t files < <(find base app drivers ui tests -type f \( -name '*.cpp' -o -name '*.h' \) \
     -not -path 'tests/data/*/*' | sort)
 [ ${#files[@]} -gt 0 ] || exit 0
 if [ "${1:-}" = "--fix" ]; then

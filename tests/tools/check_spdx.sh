@@ -12,8 +12,8 @@ fix=0
 leader() {
     case "$1" in
     tests/data/*/*) ;; # recorded datasets and their profiles
-    *.cpp | *.h | *.scad | systemd/*-poweroff.rules) echo '//' ;;
-    *.sh | */CMakeLists.txt | CMakeLists.txt | *.cmake | *.in | *.rules | *.sysusers | \
+    *.cpp | *.h | *.scad | *.dot | systemd/*-poweroff.rules) echo '//' ;;
+    *.sh | *.py | */CMakeLists.txt | CMakeLists.txt | *.cmake | *.in | *.rules | *.sysusers | \
         *.tmpfiles | .ci/run | */initramfs/init | debian/rules | debian/*.postinst | \
         debian/*.postrm | debian/*.prerm | debian/*.preinst | .clang-tidy | .editorconfig | \
         tests/tools/debian-packages.txt)

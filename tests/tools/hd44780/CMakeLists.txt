@@ -2,7 +2,6 @@
 # The HD44780 emulator (a library the LCD tests use), the fake i2c-dev bus it sits on, and
 # hd44780_decode, which the kernel rig feeds with smbus_write trace lines.
 add_library(rangefinder_hd44780_emulator hd44780_emulator.cpp smbus_trace.cpp emulated_bus.cpp)
-target_include_directories(rangefinder_hd44780_emulator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_hd44780_emulator PUBLIC rangefinder_lcd rangefinder_sys)
 
 add_executable(hd44780_decode hd44780_decode.cpp)

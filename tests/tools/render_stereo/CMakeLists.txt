@@ -3,7 +3,6 @@
 find_package(tl-expected REQUIRED)
 
 add_library(rangefinder_render STATIC camera_model.cpp scene.cpp renderer.cpp)
-target_include_directories(rangefinder_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_render PUBLIC opencv_core opencv_imgcodecs tl::expected)
 # No fused multiply-add contraction: the same seed gives the same bytes on x86 and ARM.
 target_compile_options(rangefinder_render PRIVATE -ffp-contract=off)
