@@ -2,6 +2,7 @@
 # Tests of the daemon: its adapters in-process, and the real rangefinderd as a process
 # (settings errors, sd_notify, the control socket, the history, the demo).
 rangefinder_add_gtest(daemon_parts_test SOURCES history_store_test.cpp lcd_screen_test.cpp
+                      event_loop_test.cpp camera_worker_test.cpp reading_report_test.cpp
     LIBS rangefinder_daemon rangefinder_test_support)
 rangefinder_add_gtest(daemon_process_test SOURCES daemon_process_test.cpp
     LIBS rangefinder_gpio rangefinder_history rangefinder_test_support)

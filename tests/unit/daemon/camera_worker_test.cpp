@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: Apache-2.0
+// Tests of the capture thread: pairs measured and handed to the loop, a lost camera reported
+// once and its return, idle stop, the heartbeat, the bounded queue.
+#include <atomic>
+#include <thread>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+
+#include "app/daemon/camera_worker.h"
+#include "app/ranging/area_cubic_model.h"
+#include "tests/unit/support/synth.h"
+
+namespace rangefinder::daemon {
+namespace {
+
+using namespace std::chrono_literals;
+
+// A 30 fps camera looking at a red disc; it can be unplugged and plugged back.
+class FakeCamera final : public drivers::FrameSource {
+public:
+    explicit FakeCamera(std::string name) : name_(std::move(name)) {
+        image_ = test::paper();
+        test::drawDisc(image_, {320, 240}, 65, test::kRuby);
+    }
+    std::string name() const override { return name_; }
+    tl::expected<void, drivers::FrameError> open() override {
+        ++opens;
+        streaming_ = true;
+        return {};
+    }
+    void close() override {
+        ++closes;
+        streaming_ = false;
+    }
+    tl::expected<drivers::Frame, drivers::FrameError> next(std::chrono::milliseconds) override {
+        std::this_thread::sleep_for(33ms);
+        if (unplugged)
+            return tl::unexpected(
+                drivers::FrameError{drivers::FrameErrorKind::Lost, name_ + ": No such device"});
+        drivers::Frame f;
+        f.image = image_.clone();
+        f.time = core::monotonicNow();
+        f.sequence = sequence_++;
+        return f;
+    }
+    bool streaming() const override { return streaming_; }
+    drivers::FrameStats stats() const override { return {}; }
+
+    const cv::Mat& image() const { return image_; }
+    std::atomic<bool> unplugged{false};
+    std::atomic<int> opens{0}, closes{0};
+
+private:
+    std::string name_;
+    cv::Mat image_;
+    std::atomic<bool> streaming_{false};
+    std::uint32_t sequence_ = 0;
+};
+
+class ACameraWorker : public ::testing::Test {
+protected:
+    ranging::AreaCubicModel model;
+    FakeCamera* left = nullptr;
+    FakeCamera* right = nullptr;
+    std::optional<CameraWorker> worker;
+
+    void make(WorkerSettings settings = {}) {
+        auto l = std::make_unique<FakeCamera>("left");
+        auto r = std::make_unique<FakeCamera>("right");
+        left = l.get();
+        right = r.get();
+        worker.emplace(std::make_unique<drivers::StereoSource>(std::move(l), std::move(r)), model,
+                       settings);
+        ASSERT_TRUE(worker->run());
+    }
+    // The events that arrive within `timeout`, waiting on the worker's descriptor as the loop
+    // does, until `enough` says they suffice.
+    std::vector<CameraEvent> events(
+        std::chrono::milliseconds timeout,
+        const std::function<bool(const std::vector<CameraEvent>&)>& enough = [](const auto&) {
+            return false;
+        }) {
+        std::vector<CameraEvent> got;
+        const core::Time end = core::monotonicNow() + timeout;
+        while (core::monotonicNow() < end && !enough(got)) {
+            pollfd p{worker->fd(), POLLIN, 0};
+            if (poll(&p, 1, 20) <= 0)
+                continue;
+            for (CameraEvent& e : worker->drain())
+                got.push_back(std::move(e));
+        }
+        return got;
+    }
+    static std::vector<appliance::Sample> samples(const std::vector<CameraEvent>& events) {
+        std::vector<appliance::Sample> out;
+        for (const CameraEvent& e : events)
+            if (auto* s = std::get_if<appliance::Sample>(&e))
+                out.push_back(*s);
+        return out;
+    }
+    static auto atLeast(std::size_t n) {
+        return [n](const std::vector<CameraEvent>& e) { return samples(e).size() >= n; };
+    }
+};
+
+TEST_F(ACameraWorker, MeasuresEveryPairWithTheMeterAndHandsItToTheLoop) {
+    make();
+    worker->start();
+    const auto got = samples(events(3s, atLeast(3)));
+    ASSERT_GE(got.size(), 3u);
+    ranging::PairMeter meter(model);
+    const ranging::PairReading expected = meter.measure(left->image(), right->image());
+    ASSERT_EQ(expected.status, ranging::Status::Ok);
+    for (const appliance::Sample& s : got) {
+        EXPECT_EQ(s.pair.status, ranging::Status::Ok);
+        ASSERT_TRUE(s.pair.distanceCm);
+        EXPECT_DOUBLE_EQ(*s.pair.distanceCm, *expected.distanceCm);
+        EXPECT_GE(s.skew, core::Time{0});
+        EXPECT_LT(s.skew, 17ms); // paired within half a period
+        EXPECT_LE(s.time, core::monotonicNow());
+        EXPECT_FALSE(s.frames); // kept only when recording
+    }
+    EXPECT_LT(got[0].time, got[1].time);
+}
+
+TEST_F(ACameraWorker, KeepsBgrCopiesOfBothFramesWhenRecording) {
+    WorkerSettings settings;
+    settings.keepFrames = true;
+    make(settings);
+    worker->start();
+    const auto got = samples(events(3s, atLeast(1)));
+    ASSERT_FALSE(got.empty());
+    ASSERT_TRUE(got[0].frames);
+    EXPECT_EQ(got[0].frames->left.size(), cv::Size(640, 480));
+    EXPECT_EQ(got[0].frames->right.type(), CV_8UC3);
+}
+
+TEST_F(ACameraWorker, ReportsALostCameraOnceAndItsReturn) {
+    make();
+    worker->start();
+    ASSERT_FALSE(samples(events(3s, atLeast(1))).empty());
+    right->unplugged = true;
+    auto lost = events(1s); // many failed frames in that time
+    int losses = 0;
+    for (const CameraEvent& e : lost)
+        if (auto* l = std::get_if<CameraLost>(&e)) {
+            ++losses;
+            EXPECT_EQ(l->side, core::Side::Right);
+            EXPECT_THAT(l->why, ::testing::HasSubstr("right: No such device"));
+        }
+    EXPECT_EQ(losses, 1);
+    right->unplugged = false;
+    const auto back = events(3s, [](const std::vector<CameraEvent>& e) {
+        return std::any_of(e.begin(), e.end(), [](const CameraEvent& x) {
+            return std::holds_alternative<CameraBack>(x);
+        });
+    });
+    const auto it = std::find_if(back.begin(), back.end(), [](const CameraEvent& x) {
+        return std::holds_alternative<CameraBack>(x);
+    });
+    ASSERT_NE(it, back.end());
+    EXPECT_EQ(std::get<CameraBack>(*it).side, core::Side::Right);
+}
+
+TEST_F(ACameraWorker, ClosesTheCamerasWhenStoppedAndOpensThemAgain) {
+    make();
+    worker->start();
+    ASSERT_FALSE(samples(events(3s, atLeast(1))).empty());
+    worker->stop();
+    events(1s, [&](const auto&) { return left->closes > 0 && right->closes > 0; });
+    EXPECT_GT(left->closes, 0);
+    EXPECT_GT(right->closes, 0);
+    (void)events(100ms); // what was in flight
+    EXPECT_TRUE(samples(events(300ms)).empty()) << "no pairs while stopped";
+    worker->start();
+    EXPECT_FALSE(samples(events(3s, atLeast(1))).empty());
+    EXPECT_EQ(left->opens, 2);
+}
+
+TEST_F(ACameraWorker, BeatsItsHeartWhileIdle) {
+    make();
+    const core::Time first = worker->heartbeat();
+    std::this_thread::sleep_for(1200ms); // the idle loop wakes every 500 ms
+    EXPECT_GT(worker->heartbeat(), first);
+    EXPECT_EQ(left->opens, 0); // nothing streams before start()
+}
+
+TEST_F(ACameraWorker, KeepsOnlyTheNewestEventsForALoopThatStoppedReading) {
+    WorkerSettings settings;
+    settings.maxWaiting = 3;
+    make(settings);
+    worker->start();
+    std::this_thread::sleep_for(700ms); // ~20 pairs, nobody draining
+    const auto got = samples(worker->drain());
+    ASSERT_EQ(got.size(), 3u);
+    EXPECT_LT(got[0].time, got[2].time);
+    EXPECT_GT(got[2].time, core::monotonicNow() - 200ms); // the newest, not the first three
+}
+
+} // namespace
+} // namespace rangefinder::daemon
