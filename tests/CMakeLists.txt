@@ -36,14 +36,22 @@ add_test(NAME spdx COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_spdx.sh
 set_tests_properties(spdx PROPERTIES LABELS lint)
 # The layers: every #include and link against docs/architecture.md's tables, and the check's
 # own test on a fixture that crosses its table.
-find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
-add_test(NAME layers
-         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py
-                 --root ${PROJECT_SOURCE_DIR} --links ${PROJECT_BINARY_DIR}/layer_links.txt)
-add_test(NAME layers_check_finds_crossings
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers_test.sh)
+# (A packager's build that runs only the unit tests needs no Python: without it these two are
+# left out; the test command installs it.)
+find_package(Python3 3.9 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    add_test(NAME layers
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py
+                     --root ${PROJECT_SOURCE_DIR} --links ${PROJECT_BINARY_DIR}/layer_links.txt)
+    add_test(NAME layers_check_finds_crossings
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers_test.sh ${Python3_EXECUTABLE})
+    set_tests_properties(layers layers_check_finds_crossings PROPERTIES LABELS lint)
+else()
+    message(STATUS "rangefinder: no python3, so no layer check in ctest -L lint")
+endif()
+# The committed diagrams are what Graphviz draws of their .dot files.
 add_test(NAME diagrams COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_diagrams.sh)
-set_tests_properties(layers layers_check_finds_crossings diagrams PROPERTIES LABELS lint)
+set_tests_properties(diagrams PROPERTIES LABELS lint)
 
 file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT test_lists)

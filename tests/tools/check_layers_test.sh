@@ -4,8 +4,9 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 fixture=$here/layers_fixture
+python=${1:-python3} # the interpreter CMake found, as ctest passes it
 status=0
-out=$(python3 "$here/check_layers.py" --root "$fixture" --doc "$fixture/architecture.md" \
+out=$("$python" "$here/check_layers.py" --root "$fixture" --doc "$fixture/architecture.md" \
     --links "$fixture/links.txt" 2>&1) || status=$?
 echo "$out"
 fail() {
