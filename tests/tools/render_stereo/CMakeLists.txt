@@ -8,5 +8,5 @@ target_link_libraries(rangefinder_render PUBLIC opencv_core opencv_imgcodecs tl:
 target_compile_options(rangefinder_render PRIVATE -ffp-contract=off)
 
 add_executable(render_stereo_scene render_stereo_scene.cpp)
-target_link_libraries(render_stereo_scene PRIVATE rangefinder_render CLI11::CLI11)
+target_link_libraries(render_stereo_scene PRIVATE rangefinder_render rangefinder_ranging CLI11::CLI11)
 target_compile_options(render_stereo_scene PRIVATE -ffp-contract=off)
