@@ -34,8 +34,9 @@ if(RANGEFINDER_SANITIZE)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Only the OpenCV modules the code uses are linked.
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+# Only the OpenCV modules the code uses are linked; no shipped program links imgcodecs (PNG is
+# libspng, JPEG TurboJPEG: drivers/camera), only the tests do (tests/CMakeLists.txt).
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc calib3d)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(spdlog 1.10 REQUIRED)

@@ -2,6 +2,8 @@
 # The test tree: unit tests (mirroring the sources), recorded-frame data tests, tools, the
 # kernel rig and benchmarks. Every folder below with a CMakeLists.txt is added.
 find_package(GTest 1.12 REQUIRED)
+# The tests compare the product's image loading with OpenCV's and write frames with it.
+find_package(OpenCV 4.6 REQUIRED COMPONENTS imgcodecs)
 include(GoogleTest)
 
 set(RANGEFINDER_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)

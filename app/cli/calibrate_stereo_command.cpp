@@ -16,6 +16,7 @@
 #include "app/cli/output.h"
 #include "app/config/profile.h"
 #include "app/vision/chessboard.h"
+#include "drivers/camera/image_file.h"
 
 namespace rangefinder::cli {
 namespace {
@@ -85,7 +86,7 @@ int calibrateStereo(const StereoOptions& opt, Streams io) {
     cv::Size size;
     for (const drivers::DatasetRow& row : dataset->rows) {
         const std::string where = dataset->manifest.string() + ":" + std::to_string(row.line);
-        auto images = loadPair(dataset->leftPath(row), dataset->rightPath(row));
+        auto images = drivers::loadImagePair(dataset->leftPath(row), dataset->rightPath(row));
         if (!images) {
             io.err << "rangefinder calibrate-stereo: " << where << ": " << images.error() << "\n";
             return kBadInput;

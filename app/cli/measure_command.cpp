@@ -11,6 +11,7 @@
 #include "app/cli/measure_dataset.h"
 #include "app/cli/output.h"
 #include "app/config/profile.h"
+#include "drivers/camera/image_file.h"
 
 namespace rangefinder::cli {
 namespace {
@@ -45,7 +46,7 @@ chooseModel(const MeasureOptions& opt, config::Config& settings) {
 
 int measureOne(const MeasureOptions& opt, Streams io, const config::Config& settings,
                const ranging::DistanceModel& model) {
-    auto images = loadPair(opt.left, opt.right);
+    auto images = drivers::loadImagePair(opt.left, opt.right);
     if (!images) {
         io.err << "rangefinder measure: " << images.error() << "\n";
         return kBadInput;

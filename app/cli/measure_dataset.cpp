@@ -8,6 +8,7 @@
 
 #include "app/ranging/reading.h"
 #include "app/vision/target.h"
+#include "drivers/camera/image_file.h"
 
 namespace rangefinder::cli {
 namespace {
@@ -22,23 +23,6 @@ std::optional<double> parsePositive(const std::string& text) {
 
 } // namespace
 
-tl::expected<std::pair<cv::Mat, cv::Mat>, std::string>
-loadPair(const std::filesystem::path& left, const std::filesystem::path& right) {
-    auto l = drivers::loadImage(left);
-    if (!l)
-        return tl::unexpected(l.error());
-    auto r = drivers::loadImage(right);
-    if (!r)
-        return tl::unexpected(r.error());
-    if (l->size() != r->size()) {
-        std::ostringstream msg;
-        msg << left.string() << " is " << l->cols << "x" << l->rows << " but " << right.string()
-            << " is " << r->cols << "x" << r->rows << ": a stereo pair must have one size";
-        return tl::unexpected(msg.str());
-    }
-    return std::pair{std::move(*l), std::move(*r)};
-}
-
 tl::expected<MeasuredDataset, std::string> measureDataset(const std::filesystem::path& dir,
                                                           const ranging::DistanceModel& model,
                                                           const vision::VisionSettings& settings) {
@@ -49,7 +33,8 @@ tl::expected<MeasuredDataset, std::string> measureDataset(const std::filesystem:
     measured.rows.reserve(measured.dataset.rows.size());
     vision::TargetDetector left(settings), right(settings);
     for (const drivers::DatasetRow& row : measured.dataset.rows) {
-        auto images = loadPair(measured.dataset.leftPath(row), measured.dataset.rightPath(row));
+        auto images =
+            drivers::loadImagePair(measured.dataset.leftPath(row), measured.dataset.rightPath(row));
         if (!images)
             return tl::unexpected(measured.dataset.manifest.string() + ":" +
                                   std::to_string(row.line) + ": " + images.error());

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Loading stereo pairs and measuring every pair of a dataset folder (measure and report).
+// Measuring every pair of a dataset folder (measure and report).
 #pragma once
 
 #include <filesystem>
@@ -16,10 +16,6 @@
 #include "drivers/camera/dataset.h"
 
 namespace rangefinder::cli {
-
-// Loads both images of a pair and checks they can be compared (one frame size).
-tl::expected<std::pair<cv::Mat, cv::Mat>, std::string> loadPair(const std::filesystem::path& left,
-                                                                const std::filesystem::path& right);
 
 struct MeasuredDataset {
     drivers::Dataset dataset;

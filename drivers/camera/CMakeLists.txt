@@ -3,6 +3,7 @@
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 
 # The libcamera backend (CSI camera modules): AUTO builds it when libcamera-dev is found.
 set(RANGEFINDER_WITH_LIBCAMERA AUTO CACHE STRING "Build the libcamera camera backend (AUTO, ON, OFF)")
@@ -24,13 +25,14 @@ else()
 endif()
 
 add_library(rangefinder_camera
-    dataset.cpp device_path.cpp v4l2_device.cpp v4l2_controls.cpp mjpeg_decoder.cpp
+    dataset.cpp image_file.cpp png_codec.cpp device_path.cpp v4l2_device.cpp v4l2_controls.cpp
+    mjpeg_decoder.cpp
     v4l2_camera.cpp replay_camera.cpp frame_pairer.cpp stereo_source.cpp frame_convert.cpp
     camera_list.cpp reopener.cpp ${libcamera_source})
 target_include_directories(rangefinder_camera PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_camera
     PUBLIC opencv_core tl::expected rangefinder_sys Threads::Threads
-    PRIVATE opencv_imgcodecs opencv_imgproc rangefinder_log PkgConfig::TURBOJPEG)
+    PRIVATE opencv_imgproc rangefinder_log PkgConfig::TURBOJPEG PkgConfig::SPNG)
 if(LIBCAMERA_FOUND)
     target_link_libraries(rangefinder_camera PRIVATE PkgConfig::LIBCAMERA)
 endif()

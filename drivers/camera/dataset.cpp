@@ -1,34 +1,26 @@
 // SPDX-License-Identifier: Apache-2.0
-// Manifest parsing and strict image loading for recorded-frame datasets.
+// Manifest parsing and writing for recorded-frame datasets (images: image_file.h).
 #include "drivers/camera/dataset.h"
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <utility>
 
 #include <fcntl.h>
-#include <opencv2/imgcodecs.hpp>
 #include <unistd.h>
+
+#include "drivers/camera/image_file.h"
 
 namespace rangefinder::drivers {
 namespace {
 
 std::string quote(const std::filesystem::path& p) {
     return p.string();
-}
-
-bool startsWith(const std::vector<unsigned char>& bytes, std::initializer_list<int> magic) {
-    if (bytes.size() < magic.size())
-        return false;
-    return std::equal(magic.begin(), magic.end(), bytes.begin(),
-                      [](int m, unsigned char b) { return m == b; });
 }
 
 std::optional<double> parseNumber(const std::string& text) {
@@ -221,14 +213,10 @@ DatasetWriter::add(const cv::Mat& left, const cv::Mat& right, std::optional<doub
     const std::string rightName = std::string("right_") + name;
     for (const auto& [file, image] : {std::pair{leftName, &left}, std::pair{rightName, &right}}) {
         const auto path = dir_ / file;
-        bool written = false;
-        try {
-            written = cv::imwrite(path.string(), *image);
-        } catch (const cv::Exception& e) {
-            return tl::unexpected(path.string() + ": cannot write: " + e.what());
-        }
-        if (!written || !syncFile(path))
-            return tl::unexpected(path.string() + ": cannot write: " + std::strerror(errno));
+        if (auto written = writePng(path, *image); !written)
+            return tl::unexpected(written.error());
+        if (!syncFile(path))
+            return tl::unexpected(path.string() + ": fsync: " + std::strerror(errno));
     }
     std::string row = leftName + "," + rightName + ",";
     if (actualCm) {
@@ -249,56 +237,6 @@ DatasetWriter::add(const cv::Mat& left, const cv::Mat& right, std::optional<doub
         return tl::unexpected(manifest.string() + ": fsync: " + std::strerror(errno));
     ++next_;
     return dir_ / leftName;
-}
-
-tl::expected<cv::Mat, std::string> loadImage(const std::filesystem::path& path) {
-    const std::string name = quote(path);
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-        return tl::unexpected(name + ": not a regular file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        return tl::unexpected(name + ": cannot open: " + std::strerror(errno));
-    std::vector<unsigned char> bytes;
-    try {
-        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    } catch (const std::exception& e) {
-        return tl::unexpected(name + ": read error: " + e.what());
-    }
-    if (in.bad())
-        return tl::unexpected(name + ": read error: " + std::strerror(errno));
-    if (bytes.empty())
-        return tl::unexpected(name + ": empty file (0 bytes)");
-
-    const bool png = startsWith(bytes, {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A});
-    const bool jpeg = startsWith(bytes, {0xFF, 0xD8, 0xFF});
-    if (!png && !jpeg)
-        return tl::unexpected(name + ": not a PNG or JPEG image");
-    if (png) {
-        static constexpr std::array<unsigned char, 8> iend{'I',  'E',  'N',  'D',
-                                                           0xAE, 0x42, 0x60, 0x82};
-        if (bytes.size() < 8 + 12 || !std::equal(iend.begin(), iend.end(), bytes.end() - 8))
-            return tl::unexpected(name + ": truncated PNG (no IEND chunk at the end)");
-    } else {
-        // Some encoders pad after the end-of-image marker; skip zero bytes.
-        auto end = bytes.end();
-        while (end != bytes.begin() && *(end - 1) == 0)
-            --end;
-        if (end - bytes.begin() < 4 || *(end - 2) != 0xFF || *(end - 1) != 0xD9)
-            return tl::unexpected(name + ": truncated JPEG (no end-of-image marker)");
-    }
-    cv::Mat image;
-    try {
-        image = cv::imdecode(bytes, cv::IMREAD_COLOR);
-    } catch (const cv::Exception& e) {
-        return tl::unexpected(name + ": cannot decode image: " + e.what());
-    }
-    if (image.empty())
-        return tl::unexpected(name + ": cannot decode image (corrupt data)");
-    if (image.cols == 0 || image.rows == 0)
-        return tl::unexpected(name + ": zero-size image");
-    return image;
 }
 
 } // namespace rangefinder::drivers

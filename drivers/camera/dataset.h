@@ -37,15 +37,10 @@ struct Dataset {
 // RFC 4180. An error names the manifest and the line: "DIR/manifest.csv:7: ...".
 tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir);
 
-// Loads a PNG or JPEG as 8-bit BGR. Refuses, with a message that starts with the path, a
-// missing or unreadable file, an empty file, one that is not PNG or JPEG, a truncated one
-// (no IEND chunk / no end-of-image marker), one that does not decode, and a 0x0 image.
-tl::expected<cv::Mat, std::string> loadImage(const std::filesystem::path& path);
-
-// Adds frame pairs to a dataset folder: PNGs named left_000001.png / right_000001.png and a
-// row each in manifest.csv (header `left,right,actual_cm` plus the extra columns), so
-// recordings from the device are test data like the bundled ones. Each row is flushed and
-// fsync'd with its images before add() returns: a power cut loses at most the pair being
+// Adds frame pairs to a dataset folder: PNGs (writePng, image_file.h) named left_000001.png /
+// right_000001.png and a row each in manifest.csv (header `left,right,actual_cm` plus the extra
+// columns), so recordings from the device are test data like the bundled ones. Each row is flushed
+// and fsync'd with its images before add() returns: a power cut loses at most the pair being
 // written.
 class DatasetWriter {
 public:

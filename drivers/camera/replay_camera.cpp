@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "drivers/camera/dataset.h"
+#include "drivers/camera/image_file.h"
 
 namespace rangefinder::drivers {
 

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "drivers/camera/dataset.h"
+#include "drivers/camera/image_file.h"
 
 namespace {
 

@@ -2,8 +2,8 @@
 # Tests of the `rangefinder` command: in-process runs of every subcommand and bad input, and
 # the real binary against the contract.
 rangefinder_add_gtest(cli_test SOURCES cli_test.cpp history_command_test.cpp
-    LIBS rangefinder_cli rangefinder_test_support opencv_imgcodecs nlohmann_json::nlohmann_json
-         rangefinder_history)
+    LIBS rangefinder_cli rangefinder_test_support rangefinder_test_images opencv_imgcodecs
+         nlohmann_json::nlohmann_json rangefinder_history)
 
 add_test(NAME cli_binary_solve_contract
          COMMAND rangefinder solve --area 13466.3 --json)
@@ -19,3 +19,9 @@ rangefinder_add_gtest(record_command_test SOURCES record_command_test.cpp
     LIBS rangefinder_cli rangefinder_test_support nlohmann_json::nlohmann_json)
 rangefinder_add_gtest(calibrate_command_test SOURCES calibrate_command_test.cpp
     LIBS rangefinder_cli rangefinder_test_support opencv_imgcodecs nlohmann_json::nlohmann_json)
+
+# Issue 12, deliverable 6: no shipped program loads OpenCV's imgcodecs (nor videoio, highgui).
+add_test(NAME shipped_programs_load_no_imgcodecs
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/runtime_footprint.sh --check
+                 $<TARGET_FILE:rangefinder> $<TARGET_FILE:rangefinderd>)
+set_tests_properties(shipped_programs_load_no_imgcodecs PROPERTIES LABELS unit)

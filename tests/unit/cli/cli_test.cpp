@@ -14,6 +14,7 @@
 
 #include "app/cli/cli.h"
 #include "tests/unit/cli/run_cli.h"
+#include "tests/unit/support/image_bytes.h"
 #include "tests/unit/support/synth.h"
 #include "tests/unit/support/temp_dir.h"
 
@@ -215,6 +216,45 @@ TEST(MeasureBadInput, ACorruptPngBodyIsNamed) {
                                       return d.write("garbled.png", bytes);
                                   }),
                    "cannot decode");
+}
+
+// Issue 14, defect 3: a JPEG with data missing from its middle decoded "fine" through
+// cv::imdecode and was measured `ok` at a wrong distance (exit 0).
+TEST(MeasureBadInput, ADamagedJpegIsNamed) {
+    test::TempDir dir;
+    expectBadInput(measureAgainst(dir,
+                                  [](auto& d) {
+                                      cv::Mat frame = test::paper();
+                                      test::drawDisc(frame, {320, 240}, 69, test::kRuby);
+                                      return d.write("damaged.jpg",
+                                                     test::asString(test::withDataCutOut(
+                                                         test::jpegOf(frame))));
+                                  }),
+                   "corrupt JPEG data: premature end of data segment");
+}
+
+// Issue 14, defect 4: a 30000x30000 header took minutes and gigabytes before "sizes differ".
+TEST(MeasureBadInput, AHeaderBeyondTheSizeLimitIsNamed) {
+    test::TempDir dir;
+    expectBadInput(measureAgainst(dir,
+                                  [](auto& d) {
+                                      return d.write(
+                                          "huge.jpg",
+                                          test::asString(test::withJpegSize(
+                                              test::jpegOf(test::paper({64, 48})), 30000, 30000)));
+                                  }),
+                   "the header says 30000x30000, larger than an image may be");
+}
+
+// Issue 14, defect 8: bytes after IEND were called "truncated".
+TEST(MeasureBadInput, APngWithBytesAfterItsEndIsNamedForWhatItIs) {
+    test::TempDir dir;
+    const BadPair b = measureAgainst(dir, [](auto& d) {
+        const std::string bytes = readBytes(discFrame(d, "full.png", 320, 240, 69));
+        return d.write("appended.png", bytes + "trailing junk");
+    });
+    expectBadInput(b, "13 bytes after the IEND chunk");
+    EXPECT_THAT(b.run.err, ::testing::Not(HasSubstr("truncated")));
 }
 
 TEST(MeasureBadInput, FramesOfDifferentSizesAreNamed) {

@@ -3,3 +3,10 @@
 add_library(rangefinder_test_support synth.cpp temp_dir.cpp)
 target_include_directories(rangefinder_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_test_support PUBLIC opencv_core opencv_imgproc)
+
+# Encoded images and hostile edits of them. Apart, so that only the tests using it load
+# imgcodecs (with its ~140 libraries every test process would start slower).
+find_package(ZLIB REQUIRED)
+add_library(rangefinder_test_images image_bytes.cpp)
+target_include_directories(rangefinder_test_images PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rangefinder_test_images PUBLIC opencv_core PRIVATE opencv_imgcodecs ZLIB::ZLIB)

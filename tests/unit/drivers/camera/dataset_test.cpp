@@ -1,11 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// Tests of the dataset format: CSV fields, the manifest's checks, and strict image loading.
+// Tests of the dataset format: CSV fields and the manifest's checks.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include "drivers/camera/dataset.h"
-#include "tests/unit/support/synth.h"
 #include "tests/unit/support/temp_dir.h"
 
 namespace rangefinder::drivers {
@@ -81,45 +79,6 @@ TEST(AMissingDatasetFolder, IsNamed) {
     auto ds = readManifest("/nonexistent/dataset");
     ASSERT_FALSE(ds);
     EXPECT_THAT(ds.error(), HasSubstr("/nonexistent/dataset"));
-}
-
-TEST(AnImage, LoadsAsBgrFromPngAndJpeg) {
-    test::TempDir dir;
-    cv::Mat frame = test::paper({64, 48});
-    cv::imwrite((dir / "f.png").string(), frame);
-    cv::imwrite((dir / "f.jpg").string(), frame);
-    for (const char* name : {"f.png", "f.jpg"}) {
-        auto image = loadImage(dir / name);
-        ASSERT_TRUE(image) << image.error();
-        EXPECT_EQ(image->type(), CV_8UC3);
-        EXPECT_EQ(image->size(), cv::Size(64, 48));
-    }
-}
-
-TEST(AGreyscalePng, LoadsAsThreeChannels) {
-    test::TempDir dir;
-    cv::imwrite((dir / "g.png").string(), cv::Mat(10, 10, CV_8U, cv::Scalar(128)));
-    auto image = loadImage(dir / "g.png");
-    ASSERT_TRUE(image) << image.error();
-    EXPECT_EQ(image->type(), CV_8UC3);
-}
-
-TEST(AJpegPaddedAfterItsEnd, StillLoads) {
-    test::TempDir dir;
-    std::vector<uchar> jpeg;
-    cv::imencode(".jpg", test::paper({32, 32}), jpeg);
-    jpeg.resize(jpeg.size() + 64, 0); // V4L2 buffers carry padding after EOI
-    dir.write("padded.jpg", std::string(jpeg.begin(), jpeg.end()));
-    EXPECT_TRUE(loadImage(dir / "padded.jpg"));
-}
-
-TEST(AnUnreadableImage, IsRefusedNamingThePath) {
-    test::TempDir dir;
-    const auto folder = dir / "folder.png";
-    std::filesystem::create_directory(folder);
-    auto image = loadImage(folder);
-    ASSERT_FALSE(image);
-    EXPECT_THAT(image.error(), StartsWith(folder.string()));
 }
 
 } // namespace

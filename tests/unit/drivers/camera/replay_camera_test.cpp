@@ -10,6 +10,7 @@
 
 #include "drivers/camera/replay_camera.h"
 #include "fake_v4l2.h"
+#include "tests/unit/support/image_bytes.h"
 
 namespace rangefinder::drivers {
 namespace {
@@ -142,6 +143,17 @@ TEST_F(AReplayCamera, RefusesABadImageNamingTheManifestLine) {
     EXPECT_THAT(r.error().message, HasSubstr("manifest.csv:3: "));
     EXPECT_THAT(r.error().message, HasSubstr("l1.png: not a PNG or JPEG image"));
     EXPECT_FALSE(camera.streaming());
+}
+
+// Issue 14, defect 4: the daemon's replay loads frames with the same bounded loader, so a
+// header claiming 30000x30000 is refused from the header (it used to cost minutes and GBs).
+TEST_F(AReplayCamera, RefusesAFrameWhoseHeaderIsBeyondTheLimit) {
+    const auto jpeg = test::withJpegSize(test::jpegOf(cv::Mat(48, 64, CV_8UC3)), 30000, 30000);
+    std::ofstream(dir / "img" / "l1.png", std::ios::binary) << test::asString(jpeg);
+    auto r = ReplayCamera(settings()).open();
+    ASSERT_FALSE(r);
+    EXPECT_THAT(r.error().message, HasSubstr("manifest.csv:3: "));
+    EXPECT_THAT(r.error().message, HasSubstr("l1.png: the header says 30000x30000, larger than"));
 }
 
 TEST_F(AReplayCamera, RefusesAMissingDatasetAndAnEmptyOne) {
