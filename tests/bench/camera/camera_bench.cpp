@@ -1,12 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
-// What a frame costs in the capture path: the driver's copy or decode and the YUYV conversion.
+// What a frame costs in the capture path (the driver's copy or decode, the YUYV conversion) and
+// in dataset files (loading and writing, ours against OpenCV's imgcodecs).
+#include <fstream>
+#include <iterator>
+
 #include <benchmark/benchmark.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "app/log/log.h"
 #include "drivers/camera/frame_convert.h"
+#include "drivers/camera/image_file.h"
 #include "drivers/camera/mjpeg_decoder.h"
+#include "drivers/camera/png_codec.h"
 #include "drivers/camera/v4l2_camera.h"
 #include "fake_v4l2.h"
 
@@ -91,10 +97,68 @@ void BM_YuyvToBgr640x480(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
 }
 
+// A recorded frame of tests/data: 0 the sample's left PNG, 1 an exp2 JPEG (both 640x480).
+std::filesystem::path recordedFrame(std::int64_t which) {
+    const std::filesystem::path data(RANGEFINDER_TEST_DATA_DIR);
+    return which == 0 ? data / "sample" / "left.png" : data / "exp2" / "35.0cm_01_left.jpg";
+}
+
+// loadImage: read, check the layout and header, decode (libspng or TurboJPEG).
+void BM_LoadImageFile(benchmark::State& state) {
+    const auto path = recordedFrame(state.range(0));
+    for (auto _ : state) {
+        auto image = loadImage(path);
+        if (!image) {
+            state.SkipWithError(image.error().c_str());
+            return;
+        }
+        benchmark::DoNotOptimize(image->data);
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
+// What the loader did before: read the file, cv::imdecode.
+void BM_CvImdecodeFile(benchmark::State& state) {
+    const auto path = recordedFrame(state.range(0));
+    for (auto _ : state) {
+        std::ifstream in(path, std::ios::binary);
+        const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
+        cv::Mat image = cv::imdecode(bytes, cv::IMREAD_COLOR);
+        benchmark::DoNotOptimize(image.data);
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
+// A recorded pair's frame written by `record`: encodePng against cv::imencode's default.
+void BM_EncodePng640x480(benchmark::State& state) {
+    const cv::Mat frame = cv::imread(recordedFrame(0).string(), cv::IMREAD_COLOR);
+    for (auto _ : state) {
+        auto png = encodePng(frame);
+        benchmark::DoNotOptimize(png->data());
+        state.counters["bytes_out"] = static_cast<double>(png->size());
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
+void BM_CvImencodePng640x480(benchmark::State& state) {
+    const cv::Mat frame = cv::imread(recordedFrame(0).string(), cv::IMREAD_COLOR);
+    for (auto _ : state) {
+        std::vector<std::uint8_t> png;
+        cv::imencode(".png", frame, png);
+        benchmark::DoNotOptimize(png.data());
+        state.counters["bytes_out"] = static_cast<double>(png.size());
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
 BENCHMARK(BM_V4l2CameraYuyvFrame)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_V4l2CameraMjpegFrame)->Arg(80)->Arg(95)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MjpegDecode640x480)->Arg(80)->Arg(95)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_YuyvToBgr640x480)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LoadImageFile)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CvImdecodeFile)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EncodePng640x480)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CvImencodePng640x480)->Unit(benchmark::kMicrosecond);
 
 } // namespace
 } // namespace rangefinder::drivers
