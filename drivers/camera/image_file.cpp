@@ -47,10 +47,14 @@ private:
     int fd_;
 };
 
-// The whole of a regular file no larger than kMaxImageFileBytes. O_NONBLOCK: opening a FIFO
-// does not wait for a writer (it is then refused as not a regular file).
+// The whole of a regular file no larger than kMaxImageFileBytes. A device or FIFO is refused
+// before it is opened (opening some devices does something); O_NONBLOCK and the fstat after
+// open cover one swapped in between, so nothing here waits for a writer.
 tl::expected<std::vector<std::uint8_t>, std::string>
 readBounded(const std::filesystem::path& path) {
+    struct stat before {};
+    if (::stat(path.c_str(), &before) == 0 && !S_ISREG(before.st_mode))
+        return tl::unexpected(std::string("not a regular file"));
     const Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY));
     if (fd.get() < 0)
         return tl::unexpected("cannot open: " + errnoText());

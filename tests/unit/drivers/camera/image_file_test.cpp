@@ -73,11 +73,12 @@ TEST(AnUnreadableImage, IsRefusedNamingThePath) {
     EXPECT_THAT(loadImage(dir / "nope.png").error(), HasSubstr("No such file"));
 }
 
-TEST(AFifo, IsRefusedWithoutWaitingForAWriter) {
+TEST(AFifoOrADevice, IsRefusedWithoutReadingFromIt) {
     test::TempDir dir;
     const auto fifo = dir / "frame.png";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     EXPECT_EQ(loadImage(fifo).error(), fifo.string() + ": not a regular file");
+    EXPECT_EQ(loadImage("/dev/zero").error(), "/dev/zero: not a regular file");
 }
 
 // Issue 14, defect 3: cv::imdecode ignored libjpeg's "Corrupt JPEG data" warnings and filled

@@ -2,6 +2,7 @@
 // libspng decoding gives cv::imdecode's pixels for every PNG colour type, depth and layout.
 #include <cstdlib>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -84,22 +85,6 @@ std::vector<std::uint8_t> randomPng(const Layout& l, cv::RNG& rng) {
     return {data, data + length};
 }
 
-class APngLayout : public ::testing::TestWithParam<Layout> {};
-
-TEST_P(APngLayout, DecodesToThePixelsOfCvImdecode) {
-    cv::RNG rng(7);
-    for (int i = 0; i < 3; ++i) {
-        const auto png = randomPng(GetParam(), rng);
-        const cv::Mat expected = cv::imdecode(png, cv::IMREAD_COLOR);
-        ASSERT_FALSE(expected.empty());
-        auto decoded = decodePng(png);
-        ASSERT_TRUE(decoded) << decoded.error();
-        ASSERT_EQ(decoded->type(), CV_8UC3);
-        ASSERT_EQ(decoded->size(), expected.size());
-        EXPECT_EQ(cv::norm(*decoded, expected, cv::NORM_INF), 0);
-    }
-}
-
 std::vector<Layout> everyLayout() {
     const std::vector<std::pair<int, std::vector<int>>> depths{
         {SPNG_COLOR_TYPE_GRAYSCALE, {1, 2, 4, 8, 16}},
@@ -118,13 +103,29 @@ std::vector<Layout> everyLayout() {
     return all;
 }
 
-INSTANTIATE_TEST_SUITE_P(Every, APngLayout, ::testing::ValuesIn(everyLayout()),
-                         [](const auto& param) {
-                             const Layout& l = param.param;
-                             return "type" + std::to_string(l.colourType) + "_" +
-                                    std::to_string(l.bitDepth) + "bit" +
-                                    (l.transparency ? "_trns" : "") + (l.interlace ? "_adam7" : "");
-                         });
+std::string describe(const Layout& l) {
+    return "colour type " + std::to_string(l.colourType) + ", " + std::to_string(l.bitDepth) +
+           " bit" + (l.transparency ? ", tRNS" : "") + (l.interlace ? ", Adam7" : "");
+}
+
+// One test over all 52 layouts (a process per layout would cost more than the decoding).
+TEST(EveryPngLayout, DecodesToThePixelsOfCvImdecode) {
+    cv::RNG rng(7);
+    const auto layouts = everyLayout();
+    ASSERT_EQ(layouts.size(), 52u);
+    for (const Layout& layout : layouts)
+        for (int i = 0; i < 3; ++i) {
+            SCOPED_TRACE(describe(layout));
+            const auto png = randomPng(layout, rng);
+            const cv::Mat expected = cv::imdecode(png, cv::IMREAD_COLOR);
+            ASSERT_FALSE(expected.empty());
+            auto decoded = decodePng(png);
+            ASSERT_TRUE(decoded) << decoded.error();
+            ASSERT_EQ(decoded->type(), CV_8UC3);
+            ASSERT_EQ(decoded->size(), expected.size());
+            EXPECT_EQ(cv::norm(*decoded, expected, cv::NORM_INF), 0);
+        }
+}
 
 TEST(APngEncoding, RoundTripsBgrAndGreyExactly) {
     cv::Mat bgr(37, 53, CV_8UC3);
