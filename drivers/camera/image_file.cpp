@@ -2,7 +2,6 @@
 // Strict, bounded reading of PNG and JPEG files (libspng, TurboJPEG) and PNG writing.
 #include "drivers/camera/image_file.h"
 
-#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -47,6 +46,25 @@ private:
     int fd_;
 };
 
+// Up to `size` bytes from `fd`: fewer if the file shrank while being read (what is there is
+// then checked like any file).
+tl::expected<std::vector<std::uint8_t>, std::string> readAll(int fd, std::size_t size) {
+    std::vector<std::uint8_t> bytes(size);
+    std::size_t got = 0;
+    while (got < bytes.size()) {
+        const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0)
+            return tl::unexpected("read error: " + errnoText());
+        if (n == 0)
+            break;
+        got += static_cast<std::size_t>(n);
+    }
+    bytes.resize(got);
+    return bytes;
+}
+
 // The whole of a regular file no larger than kMaxImageFileBytes. A device or FIFO is refused
 // before it is opened (opening some devices does something); O_NONBLOCK and the fstat after
 // open cover one swapped in between, so nothing here waits for a writer.
@@ -67,24 +85,12 @@ readBounded(const std::filesystem::path& path) {
     if (size > kMaxImageFileBytes)
         return tl::unexpected(std::to_string(size) + " bytes, more than an image file may have (" +
                               std::to_string(kMaxImageFileBytes >> 20) + " MiB)");
-    std::vector<std::uint8_t> bytes(size);
-    std::size_t got = 0;
-    while (got < bytes.size()) {
-        const ssize_t n = ::read(fd.get(), bytes.data() + got, bytes.size() - got);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n < 0)
-            return tl::unexpected("read error: " + errnoText());
-        if (n == 0)
-            break; // the file shrank while being read: check what is there
-        got += static_cast<std::size_t>(n);
-    }
-    bytes.resize(got);
-    return bytes;
+    return readAll(fd.get(), static_cast<std::size_t>(size));
 }
 
-bool startsWith(const std::vector<std::uint8_t>& bytes, std::initializer_list<std::uint8_t> magic) {
-    return bytes.size() >= magic.size() && std::equal(magic.begin(), magic.end(), bytes.begin());
+// SOI and the first marker: every JPEG starts so.
+bool hasJpegStart(const std::vector<std::uint8_t>& bytes) {
+    return bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
 }
 
 // A JPEG ends with its end-of-image marker; some encoders pad after it with zero bytes.
@@ -109,8 +115,8 @@ std::optional<std::string> limitError(cv::Size size) {
 }
 
 tl::expected<ImageFile, std::string> checkImage(ImageFile file) {
-    const bool png = startsWith(file.bytes, {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A});
-    if (!png && !startsWith(file.bytes, {0xFF, 0xD8, 0xFF}))
+    const bool png = hasPngSignature(file.bytes);
+    if (!png && !hasJpegStart(file.bytes))
         return tl::unexpected(std::string("not a PNG or JPEG image"));
     file.format = png ? ImageFormat::Png : ImageFormat::Jpeg;
     if (auto bad = png ? pngLayoutError(file.bytes) : jpegLayoutError(file.bytes))

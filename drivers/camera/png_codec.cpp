@@ -51,9 +51,13 @@ tl::expected<cv::Size, std::string> headerSize(spng_ctx* ctx) {
 
 } // namespace
 
+bool hasPngSignature(std::span<const std::uint8_t> bytes) {
+    return bytes.size() >= kSignature.size() &&
+           std::equal(kSignature.begin(), kSignature.end(), bytes.begin());
+}
+
 std::optional<std::string> pngLayoutError(std::span<const std::uint8_t> png) {
-    if (png.size() < kSignature.size() ||
-        !std::equal(kSignature.begin(), kSignature.end(), png.begin()))
+    if (!hasPngSignature(png))
         return "not a PNG (no PNG signature)";
     std::size_t at = kSignature.size();
     while (png.size() - at >= 12) {

@@ -13,6 +13,9 @@
 
 namespace rangefinder::drivers {
 
+// Whether the bytes start with the PNG signature.
+bool hasPngSignature(std::span<const std::uint8_t> bytes);
+
 // What is wrong with the chunk layout from the signature to IEND, or nullopt when it is
 // sound: "truncated PNG (...)" when a chunk runs past the end or IEND never comes, "N bytes
 // after the IEND chunk" when something follows it. Reads no pixel data.
