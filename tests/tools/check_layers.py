@@ -81,7 +81,8 @@ class Layers:
         for patterns, places in self.external:
             if any(header == p or (p.endswith("/") and header.startswith(p)) for p in patterns):
                 if not any(matches(path, place) for place in places):
-                    return f"<{header}> is included only in {', '.join(places)}"
+                    where = ", ".join(places) or "no product source"
+                    return f"<{header}> is included only in {where}"
         return None
 
 
