@@ -41,6 +41,14 @@ add_test(NAME system_rig
 set_tests_properties(system_rig PROPERTIES LABELS system TIMEOUT 300 RUN_SERIAL TRUE
                      FIXTURES_REQUIRED rig_artefacts)
 
+# The rig from a build folder under /tmp, where the guest mounts a tmpfs (tmp_build.sh: the
+# tools copied there, two self-checks, one boot of about 30 s).
+add_test(NAME system_rig_tmp_build
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tmp_build.sh --build-dir ${PROJECT_BINARY_DIR}
+                 --budget 110)
+set_tests_properties(system_rig_tmp_build PROPERTIES LABELS system TIMEOUT 120 RUN_SERIAL TRUE
+                     FIXTURES_REQUIRED rig_artefacts)
+
 # The power cut (power_cut.sh): rangefinderd soaking on an ext4 image, QEMU killed with SIGKILL
 # at a random moment after 4 boots' first commits, every committed id checked at the next boot
 # (about 110 s). Its negative control runs the daemon under eatmydata (no fsync): one cut must

@@ -16,8 +16,9 @@
 # Prints one line per cycle (committed, found, lost, integrity, e2fsck) and a summary; exit
 # status 0 only when no committed reading was lost and every check passed.
 set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
-source_dir=$(cd "$here/../.." && pwd)
+# Physical paths (pwd -P): the guest finds the host's folders at their real paths.
+here=$(cd "$(dirname "$0")" && pwd -P)
+source_dir=$(cd "$here/../.." && pwd -P)
 build_dir=$source_dir/build
 cycles=4
 seed=${PC_SEED:-$(date +%s)}
@@ -29,7 +30,7 @@ no_fsync=0
 disk_mb=64
 while [ $# -gt 0 ]; do
     case $1 in
-    --build-dir) build_dir=$(cd "$2" && pwd); shift 2 ;;
+    --build-dir) build_dir=$(cd "$2" && pwd -P); shift 2 ;;
     --cycles) cycles=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
     --min-ms) min_ms=$2; shift 2 ;;

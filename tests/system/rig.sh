@@ -12,8 +12,9 @@
 # each scenario (60 s). --prepare only builds the cached artefacts (kernel image, gpio-sim,
 # initramfs) and exits. Exit status 0 only when no scenario failed (SKIP is not a failure).
 set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
-source_dir=$(cd "$here/../.." && pwd)
+# Physical paths (pwd -P): the guest finds the host's folders at their real paths.
+here=$(cd "$(dirname "$0")" && pwd -P)
+source_dir=$(cd "$here/../.." && pwd -P)
 build_dir=$source_dir/build
 timeout_s=${RIG_TIMEOUT:-270}
 budget_s=
@@ -24,7 +25,7 @@ prepare=0
 patterns=()
 while [ $# -gt 0 ]; do
     case $1 in
-    --build-dir) build_dir=$(cd "$2" && pwd); shift 2 ;;
+    --build-dir) build_dir=$(cd "$2" && pwd -P); shift 2 ;;
     --timeout) timeout_s=$2; shift 2 ;;
     --budget) budget_s=$2; shift 2 ;;
     --scenario-timeout) scenario_timeout_s=$2; shift 2 ;;
