@@ -36,7 +36,10 @@ sed -n 's/^ECHO: "\(.*\)"$/\1/p' "$tmp/bom.echo" | sed 's/\\"/"/g' | awk -F'|' '
 case ${1:-} in
     "") cat "$tmp/bom.md" ;;
     --update | --check)
-        grep -qF "$begin" "$readme" && grep -qF "$end" "$readme" || { echo "bom.sh: no BOM markers in $readme" >&2; exit 1; }
+        if ! grep -qF "$begin" "$readme" || ! grep -qF "$end" "$readme"; then
+            echo "bom.sh: no BOM markers in $readme" >&2
+            exit 1
+        fi
         awk -v b="$begin" -v e="$end" -v f="$tmp/bom.md" '
             $0 == b { print; print ""; while ((getline l < f) > 0) print l; print ""; skip = 1; next }
             $0 == e { skip = 0 }

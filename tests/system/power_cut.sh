@@ -71,6 +71,7 @@ RANDOM=$seed
 echo "power-cut: kernel $kver, ${disk_mb} MB ext4 image, $cycles cycles, cut ${min_ms}-${max_ms} ms after the first commit, seed $seed (--seed $seed repeats the cut times)"
 
 qemu_pid=
+# shellcheck disable=SC2317 # run by the EXIT trap
 cleanup() {
     if [ -n "$qemu_pid" ]; then
         kill -KILL "$qemu_pid" 2>/dev/null || true

@@ -163,19 +163,19 @@ rig_vivid_load() {
     for i in 0 1; do
         side=LEFT
         [ $i -eq 1 ] && side=RIGHT
-        rig_vivid_node $i cap cap && rig_vivid_node $i out out || {
+        if ! rig_vivid_node $i cap cap || ! rig_vivid_node $i out out; then
             echo "rig: vivid instance $i has no capture/output node" >&2
             return 1
-        }
-        v4l2-ctl -d "$cap" --set-input=3 --set-dv-bt-timings index=0 \
+        fi
+        if ! v4l2-ctl -d "$cap" --set-input=3 --set-dv-bt-timings index=0 \
             --set-fmt-video=width=$RIG_FRAME_W,height=$RIG_FRAME_H,pixelformat=YUYV \
-            -c loop_video=1,osd_text_mode=2 >/dev/null &&
-            v4l2-ctl -d "$out" --set-output=1 --set-dv-bt-timings index=0 \
+            -c loop_video=1,osd_text_mode=2 >/dev/null ||
+            ! v4l2-ctl -d "$out" --set-output=1 --set-dv-bt-timings index=0 \
                 --set-fmt-video-out=width=$RIG_FRAME_W,height=$RIG_FRAME_H,pixelformat=YUYV \
-                >/dev/null || {
+                >/dev/null; then
             echo "rig: configuring vivid instance $i ($cap, $out) failed" >&2
             return 1
-        }
+        fi
         rig_env_set "RIG_${side}_CAP" "$cap"
         rig_env_set "RIG_${side}_OUT" "$out"
     done
@@ -264,7 +264,7 @@ rig_dataset_rows() {
         IFS= read -r header || return 1
         IFS=, read -r -a names <<<"${header%$'\r'}"
         for i in "${!names[@]}"; do [ "${names[$i]}" = "$column" ] && k=$i; done
-        [ $k -ge 0 ] || { echo "rig: $dir/manifest.csv has no column $column" >&2; return 1; }
+        [ "$k" -ge 0 ] || { echo "rig: $dir/manifest.csv has no column $column" >&2; return 1; }
         i=0
         while IFS= read -r line; do
             IFS=, read -r -a fields <<<"${line%$'\r'}"
@@ -281,7 +281,7 @@ rig_dataset_rows() {
 # output node, and waits until it streams (--no-wait: rig_feeder_wait does). The images must
 # be 640x480.
 rig_feeder_start() {
-    local side=$1 hold=1 select= frames out wait=1
+    local side=$1 hold=1 select='' frames out wait=1
     shift
     [ "$1" = --no-wait ] && { wait=0; shift; }
     [ "$1" = --hold ] && { hold=$2; shift 2; }
@@ -393,8 +393,8 @@ rig_gpio_line_used() {
 rig_gpio_irq_mapped() {
     local d chip hwirq
     for d in /sys/kernel/irq/*; do
-        read -r chip <"$d/chip_name" 2>/dev/null && [ "$chip" = irq_sim ] || continue
-        read -r hwirq <"$d/hwirq" && [ "$hwirq" = "$RIG_GPIO_LINE" ] || continue
+        if ! read -r chip <"$d/chip_name" 2>/dev/null || [ "$chip" != irq_sim ]; then continue; fi
+        if ! read -r hwirq <"$d/hwirq" || [ "$hwirq" != "$RIG_GPIO_LINE" ]; then continue; fi
         printf -v "$1" '%s' "${d##*/}"
         return 0
     done
@@ -415,7 +415,7 @@ rig_gpio_irq() { # rig_gpio_irq VAR
 # i2c-dev and i2c-stub with one chip at 0x27 (the PCF8574 backpack's address): /dev/i2c-N
 # takes SMBus transfers, and the smbus_write trace event logs each byte the driver sends.
 rig_i2c_setup() {
-    modprobe i2c-dev && modprobe i2c-stub chip_addr=$RIG_LCD_ADDR || return 1
+    modprobe i2c-dev && modprobe i2c-stub chip_addr="$RIG_LCD_ADDR" || return 1
     local a name
     for a in /sys/class/i2c-adapter/i2c-*; do
         read -r name <"$a/name"
@@ -674,13 +674,14 @@ rig_daemon_up() {
     fi
     local side
     for side in left right; do
-        rig_vivid_control "$side" percentage_of_dropped_buffers=$RIG_VIVID_DROPPED_PCT || return 1
+        rig_vivid_control "$side" percentage_of_dropped_buffers="$RIG_VIVID_DROPPED_PCT" || return 1
     done
     rm -f "$RIG_DAEMON_DIR/exit-status" "$RIG_STATE/shared/shared-daemon"
     : >"$RIG_STATE/shared-daemon.started"
     rig_trace_mark "daemon start"
     rig_usec RIG_DAEMON_STARTED_US
     # A wrapper in its own session keeps the exit status; a scenario's timeout cannot end it.
+    # shellcheck disable=SC2016 # the wrapper's own bash expands its script
     NOTIFY_SOCKET=$socket WATCHDOG_USEC=$RIG_WATCHDOG_USEC setsid bash -c \
         '"${@:4}" >>"$1" 2>&1 </dev/null & echo $! >"$2"; wait $!; echo $? >"$3"' _ \
         "$RIG_DAEMON_LOG" "$RIG_STATE/shared/shared-daemon" "$RIG_DAEMON_DIR/exit-status" \
@@ -820,6 +821,7 @@ rig_daemon_press() {
         echo "  press $n: no reading logged within 20 s"
         return 1
     fi
+    # shellcheck disable=SC2034 # RIG_DISTANCE: for the scenarios
     [[ $RIG_READING =~ reading\ [a-z_]+\ ([0-9.]+)\ cm ]] && RIG_DISTANCE=${BASH_REMATCH[1]}
     RIG_PRESS_TRACE=$RIG_SCENARIO_DIR/press-$n.trace
     rig_trace_since "$mark" "$RIG_PRESS_TRACE"
@@ -849,8 +851,8 @@ rig_latency_note() {
     local kernel bytes daemon=none
     read -r kernel bytes < <(rig_press_latency "$2")
     [[ $3 =~ latency\ ([0-9.]+)\ ms ]] && daemon=${BASH_REMATCH[1]}
-    RIG_KERNEL_MS=$kernel
-    RIG_DAEMON_MS=$daemon
+    # shellcheck disable=SC2034 # for the scenarios
+    RIG_KERNEL_MS=$kernel RIG_DAEMON_MS=$daemon
     local figure="kernel $kernel ms (edge to the last of $bytes LCD bytes)"
     [ "$bytes" != 0 ] || figure="kernel none (no LCD byte after the edge)"
     local note="$1: $figure, daemon $daemon ms | ${3#*Appliance: }"

@@ -25,7 +25,7 @@ read -r boot _ </proc/uptime
 say "boot $PC_BOOT reached the chroot at $boot s"
 
 # From the host's /lib/modules, like every module the rig loads after the initramfs.
-modprobe virtio_blk && modprobe ext4 || { say "FAIL modprobe virtio_blk ext4"; exit 1; }
+if ! modprobe virtio_blk || ! modprobe ext4; then say "FAIL modprobe virtio_blk ext4"; exit 1; fi
 rig_wait_until 10 test -b "$disk" || { say "FAIL no $disk"; exit 1; }
 
 # What the device's boot does (systemd-fsck: fsck -a, i.e. e2fsck -p, which replays the

@@ -9,6 +9,7 @@ set -u
 export PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin
 export HOME=/root LANG=C.UTF-8
 guest_dir=$RIG_SOURCE_DIR/tests/system/guest
+# shellcheck source=lib.sh
 . "$guest_dir/lib.sh"
 results=$RIG_OUT/results.txt
 : >"$results"
@@ -38,6 +39,7 @@ for s in $RIG_SCENARIOS; do
     t=$EPOCHREALTIME
     reason=
     skip=
+    # shellcheck disable=SC1091 # written by lib.sh's rig_env_set
     . "$RIG_STATE/devices.env" # a scenario may have reloaded a device
     if ! rig_devices_ensure >"$RIG_SCENARIO_DIR/ensure.log" 2>&1; then
         reason="devices could not be restored: $(tail -n1 "$RIG_SCENARIO_DIR/ensure.log")"
@@ -47,11 +49,13 @@ for s in $RIG_SCENARIOS; do
         rig_trace_mark "scenario $name"
         rig_lines "$RIG_DAEMON_LOG" daemon_from
         echo "--- $name"
+        # shellcheck disable=SC2016 # the scenario's own bash expands its script
         timeout -k 3 "$RIG_SCENARIO_TIMEOUT" bash -c \
             '. "$1"; . "$2"' _ "$guest_dir/lib.sh" "$s" 2>&1 | tee "$RIG_SCENARIO_DIR/output.log"
         rc=${PIPESTATUS[0]}
         rig_trace_since "scenario $name" "$RIG_SCENARIO_DIR/trace.txt"
         rig_stop_all
+        # shellcheck disable=SC2154 # daemon_from: set by rig_lines
         [ -f "$RIG_DAEMON_LOG" ] &&
             tail -n +$((daemon_from + 1)) "$RIG_DAEMON_LOG" >"$RIG_SCENARIO_DIR/shared-daemon.log"
         if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then

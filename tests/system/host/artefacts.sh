@@ -18,7 +18,9 @@ rig_kernel_version() {
         return
     fi
     local f
-    for f in $(ls -1 /boot/vmlinuz-* 2>/dev/null | sort -rV); do
+    local -a images
+    mapfile -t images < <(printf '%s\n' /boot/vmlinuz-* | sort -rV)
+    for f in "${images[@]}"; do
         ver=${f#/boot/vmlinuz-}
         if [ -e "/lib/modules/$ver/modules.dep" ] && [ -d "/lib/modules/$ver/build" ]; then
             echo "$ver"
@@ -40,13 +42,13 @@ rig_kernel_image() {
         local magic tool off
         for magic in xz:$'\xfd7zXZ\x00' zstd:$'\x28\xb5\x2f\xfd' gzip:$'\x1f\x8b\x08'; do
             tool=${magic%%:*}
-            for off in $(LC_ALL=C grep -abo "${magic#*:}" "$vmlinuz" 2>/dev/null | cut -d: -f1); do
+            while read -r off; do
                 tail -c +$((off + 1)) "$vmlinuz" | "$tool" -dc >"$out.tmp" 2>/dev/null
                 if readelf -n "$out.tmp" 2>/dev/null | grep -q 'Unknown note type: (0x00000012)'; then
                     mv "$out.tmp" "$out"
                     break 2
                 fi
-            done
+            done < <(LC_ALL=C grep -abo "${magic#*:}" "$vmlinuz" 2>/dev/null | cut -d: -f1)
         done
         rm -f "$out.tmp"
     fi
@@ -159,6 +161,7 @@ rig_qemu_args() {
     # clocksource=hpet: under TCG the guest's TSC is the host's raw TSC, which on a virtual
     # host (kvm-clock, tsc=unstable) can leap: one run saw CLOCK_MONOTONIC jump 6400 s in
     # the guest. QEMU's HPET counts its own virtual clock.
+    # shellcheck disable=SC2034,SC2054 # for the callers; QEMU's options are comma lists
     rig_qemu=(qemu-system-x86_64 -accel tcg -m 1024 -smp "$4" -nographic -no-reboot -nic none
         -kernel "$1" -initrd "$2"
         -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off clocksource=hpet"

@@ -2,6 +2,7 @@
 # Rig self-check: the GPIO-edge-to-last-LCD-byte latency from the kernel's timestamps. A
 # responder waits for the press with gpiomon (both edges, as the Button asks, so the kernel
 # reads the level), sleeps 300 ms and writes two bytes: the figure must be a little over 300 ms.
+# shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
 read -r chip offset < <(gpiofind "$RIG_GPIO_LINE_NAME")
 rig_spawn responder bash -c "gpiomon --num-events=1 $chip $offset &&
     sleep 0.3 && i2cset -y $RIG_I2C_BUS $RIG_LCD_ADDR 0x41 && i2cset -y $RIG_I2C_BUS $RIG_LCD_ADDR 0x42"

@@ -3,6 +3,7 @@
 # gets POLLERR and then ENODEV, the camera's feeder loses its output node too, new opens fail
 # while any fd is still open, the other camera goes on, and once the last fd is closed vivid
 # reconnects the camera by itself, with the loopback set up as before.
+# shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
 rig_check "the right feeder streams" rig_feeder_start right "$RIG_NOISE_DATASET"
 rig_spawn grab "$RIG_TOOLS_DIR/rig_frame_grab" --device "$RIG_RIGHT_CAP" --until-lost \
     --ready-file "$RIG_SCENARIO_DIR/grab.ready" --timeout 30

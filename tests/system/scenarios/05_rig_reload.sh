@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # Rig self-check: vivid cannot be unloaded while a program holds one of its nodes open, can
 # be once every fd is closed, and after the reload both loopbacks work again.
+# shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
 exec 9<>"$RIG_LEFT_CAP"
 rig_check "vivid is busy while a capture fd is open" eval "! modprobe -r vivid 2>/dev/null"
 exec 9>&-

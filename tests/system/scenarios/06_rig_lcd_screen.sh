@@ -3,6 +3,8 @@
 # PCF8574 backpack takes them (P0=RS P2=EN P3=backlight P4-P7=D4-D7, one SMBus send-byte
 # per port write: data and RS set up, EN high, EN low), decode from the trace to the text
 # "Hi" with no protocol or timing violation.
+# shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
+# shellcheck disable=SC2154 # decoder: set by rig_lcd_decoder
 rig_lcd_decoder decoder || rig_skip "the HD44780 decoder $decoder is not built yet"
 bytes=()
 nibble() { # nibble VALUE RS: the three port writes that latch it

@@ -2,6 +2,7 @@
 # Daemon: rangefinderd starts on the rig's devices (both vivid cameras, the gpio-sim trigger,
 # the i2c-stub LCD), says READY=1 over sd_notify, and its LCD, decoded from the I2C bus, goes
 # from the splash to the Ready screen. It is the shared daemon the later 1?_daemon_ scenarios use.
+# shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
 # rig-dataset: tests/data/exp2
 rig_check "both feeders loop exp2's 40 cm pairs" rig_feed_both --rows actual_cm=40.0 tests/data/exp2
 rig_check "the daemon says READY=1 over sd_notify" rig_daemon_up

@@ -2,6 +2,8 @@
 # Daemon: a press on the GPIO trigger, with the disc at a known distance in both cameras'
 # frames (exp2: 30 and 45 cm), shows that distance on the LCD within the data tests' 1.5 %,
 # logs the reading and stores it in the history (rangefinder history --json).
+# shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
+# shellcheck disable=SC2016 # the checks in single quotes are eval's to expand
 # rig-dataset: tests/data/exp2
 rig_check "the daemon runs" rig_daemon_up
 logged=()

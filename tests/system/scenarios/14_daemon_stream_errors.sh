@@ -3,6 +3,7 @@
 # that follows meets inject_vidioc_streamon_error (armed beforehand): the daemon shows the loss,
 # retries through the failed VIDIOC_STREAMON, streams again without a restart, and a reading
 # works again.
+# shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
 # rig-dataset: tests/data/exp2
 rig_check "the daemon runs" rig_daemon_up
 rig_pid shared-daemon pid_before
@@ -27,6 +28,7 @@ rig_check "the appliance is ready again (STATUS=Ready)" \
     rig_wait_until 10 rig_daemon_notified ' STATUS=Ready$'
 rig_check "the LCD is back to Ready" rig_daemon_shows '^Ready         ▣▣$'
 rig_pid shared-daemon pid_after
+# shellcheck disable=SC2154 # pid_before, pid_after: set by rig_pid
 rig_check "the same daemon process (no restart)" test "$pid_before" = "$pid_after"
 rig_daemon_timeline "$RIG_SCENARIO_NAME inject" "$RIG_SCENARIO_DIR/timeline.txt"
 cat "$RIG_SCENARIO_DIR/timeline.txt"

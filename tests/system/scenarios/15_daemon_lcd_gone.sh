@@ -3,6 +3,7 @@
 # opens /dev/i2c-N per update, so nothing pins it) -> a press still measures, the daemon logs
 # "LCD/I2C error" and goes on; once i2c-stub is back its retry initialises the LCD again and
 # the screen shows the reading.
+# shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
 # rig-dataset: tests/data/exp2
 rig_check "the daemon runs" rig_daemon_up
 rig_check "the cameras see exp2's 40 cm pairs" rig_feed_both --rows actual_cm=40.0 tests/data/exp2

@@ -2,6 +2,7 @@
 # Daemon: a long press (held 1.5 s >= long_press_ms) enters continuous mode: the ▶ glyph at
 # the end of the LCD's first row and a live reading that follows the frames (45 then 30 cm);
 # a second long press leaves it, freezing (and storing) the reading, which then stays.
+# shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
 # rig-dataset: tests/data/exp2
 rig_check "the daemon runs" rig_daemon_up
 rig_check "the cameras see exp2's 45 cm pairs" rig_feed_both --rows actual_cm=45.0 tests/data/exp2

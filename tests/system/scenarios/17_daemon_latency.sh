@@ -4,6 +4,7 @@
 # daemon's own figure for the same press (its log line: the edge event's timestamp to the end
 # of its LCD update). Both run on CLOCK_MONOTONIC, so they must agree; under TCG both are
 # inflated, and are printed as regression figures (rig-latency lines of the rig's summary).
+# shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
 # rig-dataset: tests/data/exp2
 rig_check "the daemon runs" rig_daemon_up
 rig_check "the cameras see exp2's 40 cm pairs" rig_feed_both --rows actual_cm=40.0 tests/data/exp2

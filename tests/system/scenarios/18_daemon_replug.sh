@@ -4,6 +4,7 @@
 # the right one streams on; then the right one goes too. vivid unloads, which it only does
 # once every fd on its nodes is closed: the daemon closed both lost cameras. vivid is loaded
 # again (the links come back), and both cameras return without a daemon restart.
+# shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
 # rig-dataset: tests/data/exp2
 rig_check "the daemon runs" rig_daemon_up
 rig_pid shared-daemon pid_before
@@ -45,6 +46,7 @@ rig_check "the appliance is ready again (STATUS=Ready)" \
     rig_wait_until 10 rig_daemon_notified ' STATUS=Ready$'
 rig_check "the LCD is back to Ready" rig_wait_until 10 rig_daemon_shows '^Ready         ▣▣$'
 rig_pid shared-daemon pid_after
+# shellcheck disable=SC2154 # pid_before, pid_after: set by rig_pid
 rig_check "the same daemon process (no restart)" test "$pid_before" = "$pid_after"
 rig_daemon_timeline "$RIG_SCENARIO_NAME unplug" "$RIG_SCENARIO_DIR/timeline.txt"
 cat "$RIG_SCENARIO_DIR/timeline.txt"

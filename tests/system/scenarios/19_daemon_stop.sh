@@ -3,7 +3,9 @@
 # reading it logged is in the history (the latency figures of each press get the history's
 # own, taken when the reading was committed), SIGTERM stops it cleanly (exit 0, STOPPING=1),
 # it leaves no camera open (vivid unloads) and a history that passes PRAGMA integrity_check.
+# shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
 rig_check "the daemon runs" rig_daemon_up
+# shellcheck disable=SC2034 # rig_daemon_notified reads it: every message since the start
 RIG_NOTIFY_FROM=0
 rig_check "its sd_notify WATCHDOG=1 keep-alives came (WATCHDOG_USEC=$RIG_WATCHDOG_USEC)" \
     rig_daemon_notified '^[0-9.]+ WATCHDOG=1$'
@@ -17,6 +19,7 @@ sqlite3 -separator ' ' "file:$RIG_DAEMON_HISTORY?mode=ro" \
 grep 'Appliance: reading ' "$RIG_DAEMON_LOG" | grep -v 'NOT SAVED' >"$RIG_SCENARIO_DIR/readings.txt"
 rig_lines "$RIG_SCENARIO_DIR/history.txt" stored
 rig_lines "$RIG_SCENARIO_DIR/readings.txt" logged
+# shellcheck disable=SC2154 # logged, stored: set by rig_lines
 rig_check "every saved reading it logged is in the history ($logged logged, $stored stored)" \
     test "$stored" -eq "$logged" -a "$logged" -gt 0
 # The k-th logged reading is the k-th row: add the history's figure to each press's line.
