@@ -15,6 +15,7 @@ endif()
 # packager's build, where a newer compiler's new warning must not break the build.
 option(RANGEFINDER_WERROR "Treat compiler warnings as errors" OFF)
 option(RANGEFINDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RANGEFINDER_TSAN "Build with ThreadSanitizer (the threaded units: ctest -L threads)" OFF)
 option(BUILD_TESTING "Build the tests" ON)
 
 include(GNUInstallDirs)
@@ -28,10 +29,17 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-
 if(RANGEFINDER_WERROR)
     add_compile_options(-Werror)
 endif()
+if(RANGEFINDER_SANITIZE AND RANGEFINDER_TSAN)
+    message(FATAL_ERROR "RANGEFINDER_SANITIZE and RANGEFINDER_TSAN cannot be combined")
+endif()
 if(RANGEFINDER_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                         -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined)
+endif()
+if(RANGEFINDER_TSAN)
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=thread)
 endif()
 
 # Only the OpenCV modules the code uses are linked.

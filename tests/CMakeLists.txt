@@ -6,6 +6,11 @@ include(GoogleTest)
 
 set(RANGEFINDER_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# The unit tests whose units run threads are labelled `unit_threads` (one label: the discovered
+# tests cannot carry a list of them). `ctest -L unit` runs them with the others, `-L threads`
+# only them; the test command builds just this target with ThreadSanitizer.
+add_custom_target(rangefinder_threaded_tests)
+
 # rangefinder_add_gtest(<name> SOURCES ... [LIBS ...] [LABELS ...])
 # One GoogleTest binary; every TEST in it becomes a ctest entry carrying LABELS (default unit).
 function(rangefinder_add_gtest name)
@@ -20,6 +25,9 @@ function(rangefinder_add_gtest name)
         RANGEFINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
         PROPERTIES LABELS "${arg_LABELS}")
+    if(arg_LABELS STREQUAL "unit_threads")
+        add_dependencies(rangefinder_threaded_tests ${name})
+    endif()
 endfunction()
 
 add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_format.sh

@@ -3,8 +3,9 @@
 # (settings errors, sd_notify, the control socket, the history, the demo).
 rangefinder_add_gtest(daemon_parts_test SOURCES history_store_test.cpp lcd_screen_test.cpp
     LIBS rangefinder_daemon rangefinder_test_support)
+# rangefinderd's capture thread (CameraWorker) and its event loop run in these processes.
 rangefinder_add_gtest(daemon_process_test SOURCES daemon_process_test.cpp
-    LIBS rangefinder_gpio rangefinder_history rangefinder_test_support)
+    LIBS rangefinder_gpio rangefinder_history rangefinder_test_support LABELS unit_threads)
 target_compile_definitions(daemon_process_test PRIVATE
     RANGEFINDERD="$<TARGET_FILE:rangefinderd>")
 add_dependencies(daemon_process_test rangefinderd)

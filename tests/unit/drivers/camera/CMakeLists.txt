@@ -10,9 +10,10 @@ rangefinder_add_gtest(v4l2_camera_test SOURCES v4l2_camera_test.cpp
     LIBS rangefinder_camera rangefinder_fake_v4l2 rangefinder_log)
 rangefinder_add_gtest(replay_camera_test SOURCES replay_camera_test.cpp
     LIBS rangefinder_camera rangefinder_fake_v4l2 opencv_imgcodecs)
-rangefinder_add_gtest(frame_pairer_test SOURCES frame_pairer_test.cpp LIBS rangefinder_camera)
+rangefinder_add_gtest(frame_pairer_test SOURCES frame_pairer_test.cpp LIBS rangefinder_camera
+    LABELS unit_threads)
 rangefinder_add_gtest(stereo_source_test SOURCES stereo_source_test.cpp
-    LIBS rangefinder_camera rangefinder_fake_v4l2 opencv_imgcodecs)
+    LIBS rangefinder_camera rangefinder_fake_v4l2 opencv_imgcodecs LABELS unit_threads)
 rangefinder_add_gtest(device_path_test SOURCES device_path_test.cpp
     LIBS rangefinder_camera rangefinder_fake_v4l2)
 rangefinder_add_gtest(v4l2_controls_test SOURCES v4l2_controls_test.cpp
