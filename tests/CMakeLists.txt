@@ -39,6 +39,9 @@ set_tests_properties(spdx PROPERTIES LABELS lint)
 add_test(NAME shellcheck COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_shell.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(shellcheck PROPERTIES LABELS lint)
+add_test(NAME self_contained COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_self_contained.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(self_contained PROPERTIES LABELS lint)
 
 file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT test_lists)

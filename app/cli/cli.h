@@ -6,7 +6,7 @@
 
 namespace rangefinder::cli {
 
-// Exit codes of the command-line contract (DESIGN.md).
+// Exit codes of the command-line contract (CONTRIBUTING.md).
 enum ExitCode : int {
     kMeasured = 0, // the measurement is ok (or the command did what it was asked)
     kNotOk = 1,    // it ran, but the measurement is not ok

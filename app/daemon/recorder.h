@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Saves the frame pairs of a reading as a dataset (DESIGN.md format) in the recordings folder,
+// Saves the frame pairs of a reading as a dataset (CONTRIBUTING.md) in the recordings folder,
 // so real devices grow real test data.
 #pragma once
 

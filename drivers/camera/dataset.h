@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The recorded-frame dataset format (DESIGN.md): a folder with manifest.csv and its images.
+// The recorded-frame dataset format (CONTRIBUTING.md): a folder with manifest.csv and its images.
 #pragma once
 
 #include <filesystem>

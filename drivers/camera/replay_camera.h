@@ -12,7 +12,7 @@
 namespace rangefinder::drivers {
 
 struct ReplaySettings {
-    std::filesystem::path dataset; // a folder with manifest.csv (DESIGN.md)
+    std::filesystem::path dataset; // a folder with manifest.csv (dataset.h)
     Side side = Side::Left;        // which column to play
     double fps = 30;
     // Paced: next() waits for each frame's time, and a consumer that falls behind misses
