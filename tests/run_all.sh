@@ -22,14 +22,12 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 
 # ThreadSanitizer: only the tests labelled `unit_threads` (the stereo source and its pairer,
 # the socket button and its client, rangefinderd with its capture thread) and what they need
-# are built. They run on one CPU, one at a time: OpenCV's TBB worker pool, built without the
-# sanitizer, then has no workers (TBB sizes it by the CPUs a process may use), so no buffer
-# passes through synchronisation the sanitizer cannot see, and the daemon tests' timing holds
-# at its speed. Our threads still interleave, and a race is found by its missing
-# happens-before, not by timing. tests/tsan.supp: third-party findings only.
+# are built. The libraries built without the sanitizer (OpenCV with its TBB worker pool, GDAL
+# under imgcodecs) hand memory and locks between threads in ways it cannot see, so their own
+# calls are not watched (ignore_noninstrumented_modules); every access our code makes is.
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRANGEFINDER_TSAN=ON \
     -DRANGEFINDER_WERROR=ON -DRANGEFINDER_WITH_LIBCAMERA=OFF
 cmake --build build-tsan -j"$jobs" --target rangefinder_threaded_tests
-TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp" \
-    taskset -c 0 ctest --test-dir build-tsan --output-on-failure -j1 -L threads
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1 \
+    ctest --test-dir build-tsan --output-on-failure -j"$jobs" -L threads
 echo "run_all: every test passed"

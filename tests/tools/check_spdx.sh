@@ -15,7 +15,7 @@ leader() {
     *.cpp | *.h | *.scad | systemd/*-poweroff.rules) echo '//' ;;
     *.sh | */CMakeLists.txt | CMakeLists.txt | *.cmake | *.in | *.rules | *.sysusers | \
         *.tmpfiles | .ci/run | */initramfs/init | debian/rules | debian/*.postinst | \
-        debian/*.postrm | debian/*.prerm | debian/*.preinst | .clang-tidy | .editorconfig | .shellcheckrc | *.supp | \
+        debian/*.postrm | debian/*.prerm | debian/*.preinst | .clang-tidy | .editorconfig | .shellcheckrc | \
         tests/tools/debian-packages.txt)
         echo '#' ;;
     esac
