@@ -30,18 +30,16 @@ function(rangefinder_add_gtest name)
     endif()
 endfunction()
 
-add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_format.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(format PROPERTIES LABELS lint)
-add_test(NAME spdx COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_spdx.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(spdx PROPERTIES LABELS lint)
-add_test(NAME shellcheck COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_shell.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(shellcheck PROPERTIES LABELS lint)
-add_test(NAME self_contained COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_self_contained.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(self_contained PROPERTIES LABELS lint)
+# rangefinder_add_lint(<name> <script in tools/>): a check of the whole source tree, label lint.
+function(rangefinder_add_lint name script)
+    add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/${script}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES LABELS lint)
+endfunction()
+rangefinder_add_lint(format check_format.sh)
+rangefinder_add_lint(spdx check_spdx.sh)
+rangefinder_add_lint(shellcheck check_shell.sh)
+rangefinder_add_lint(self_contained check_self_contained.sh)
 
 file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT test_lists)
