@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # The test command (README, .ci/run): installs what is missing, builds, runs every ctest
-# label (lint, unit, data, system, bench), then the unit tests again under ASan and UBSan.
+# label (lint, unit, data, system, bench), then the unit tests again under ASan and UBSan
+# and the threaded ones under TSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${JOBS:-2}
@@ -18,4 +19,15 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRANGEFINDER_SANITIZE=ON -DRA
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" -L unit
+
+# ThreadSanitizer: only the tests labelled `unit_threads` (the stereo source and its pairer,
+# the socket button and its client, rangefinderd with its capture thread) and what they need
+# are built. The libraries built without the sanitizer (OpenCV with its TBB worker pool, GDAL
+# under imgcodecs) hand memory and locks between threads in ways it cannot see, so their own
+# calls are not watched (ignore_noninstrumented_modules); every access our code makes is.
+cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRANGEFINDER_TSAN=ON \
+    -DRANGEFINDER_WERROR=ON -DRANGEFINDER_WITH_LIBCAMERA=OFF
+cmake --build build-tsan -j"$jobs" --target rangefinder_threaded_tests
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1 \
+    ctest --test-dir build-tsan --output-on-failure -j"$jobs" -L threads
 echo "run_all: every test passed"
