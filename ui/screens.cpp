@@ -19,6 +19,14 @@ std::string number(double value, int decimals) {
     return buf;
 }
 
+// `head` then `tail`. Not `"<" + tail`: GCC 12 at -O2 and above warns -Wrestrict on a short
+// literal prepended to a temporary string (a false positive, GCC bug 105651).
+std::string joined(std::string_view head, std::string_view tail) {
+    std::string s(head);
+    s += tail;
+    return s;
+}
+
 // Text at the left, `right` flush with the right edge.
 std::string spread(std::string_view left, std::string_view right, int columns) {
     const int gap = columns - int(left.size()) - int(right.size());
@@ -60,7 +68,7 @@ std::string formatDistance(double cm, Units units) {
 }
 
 Lines splash(Layout layout, std::string_view version) {
-    return frame(layout, {"rangefinder", "v" + std::string(version)});
+    return frame(layout, {"rangefinder", joined("v", version)});
 }
 
 Lines ready(Layout layout, bool continuous) {
@@ -91,10 +99,10 @@ Lines result(Layout layout, Units units, const ResultView& v) {
         first = formatDistance(v.distanceCm, units);
         break;
     case ResultView::Range::TooNear:
-        first = "<" + number(inUnits(v.spanMinCm, units), 0) + " " + unitName(units);
+        first = joined("<", number(inUnits(v.spanMinCm, units), 0) + " " + unitName(units));
         break;
     case ResultView::Range::TooFar:
-        first = ">" + number(inUnits(v.spanMaxCm, units), 0) + " " + unitName(units);
+        first = joined(">", number(inUnits(v.spanMaxCm, units), 0) + " " + unitName(units));
         break;
     }
     std::string marks;
