@@ -162,7 +162,11 @@ TEST(TheDaemon, WithACalibrationProfileItCannotReadExits78NamingIt) {
 
 TEST(TheDaemon, TellsSystemdItIsReadyStoresAPressAndStopsCleanly) {
     test::TempDir dir;
-    const auto cfg = dir.write("rf.toml", replaySettings(dir));
+    // The press waits as long as it takes for ten pairs: under qemu-user (the arm64 build's
+    // tests) the daemon measures about one pair a second, not thirty.
+    const auto cfg =
+        dir.write("rf.toml", replaySettings(dir) + "[measure]\nring_max_age_ms = 60000\n"
+                                                   "timeout_ms = 60000\n");
     NotifySocket notify(dir / "notify.sock");
     Daemon d({"--config", cfg.string()},
              {"NOTIFY_SOCKET=" + notify.path().string(), "WATCHDOG_USEC=500000"}, dir.path());
@@ -174,7 +178,7 @@ TEST(TheDaemon, TellsSystemdItIsReadyStoresAPressAndStopsCleanly) {
     auto pressed =
         drivers::sendPress((dir / "control.sock").string(), drivers::PressKind::Short, 5s);
     ASSERT_TRUE(pressed) << pressed.error().message;
-    ASSERT_TRUE(notify.waitFor("STATUS=Showing ok", 10s)) << notify.received() << d.err();
+    ASSERT_TRUE(notify.waitFor("STATUS=Showing ok", 60s)) << notify.received() << d.err();
 
     auto h = history::History::openReadOnly(dir / "history.db");
     ASSERT_TRUE(h) << h.error().message;
