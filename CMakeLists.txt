@@ -16,6 +16,8 @@ endif()
 option(RANGEFINDER_WERROR "Treat compiler warnings as errors" OFF)
 option(RANGEFINDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BUILD_TESTING "Build the tests" ON)
+# The package build (debian/rules) leaves the benchmarks out: a packager runs the unit tests.
+option(RANGEFINDER_BENCHMARKS "Build the benchmarks (ctest label bench)" ON)
 
 include(GNUInstallDirs)
 if(BUILD_TESTING)

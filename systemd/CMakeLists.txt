@@ -2,7 +2,8 @@
 # The service: unit, sysusers, tmpfiles, udev rules and the polkit rule for power-off,
 # installed with GNUInstallDirs, and checked by systemd's own tools (ctest label `unit`).
 # Relative to the prefix: configure the device build with -DCMAKE_INSTALL_PREFIX=/usr so they
-# land in /usr/lib/{systemd/system,sysusers.d,tmpfiles.d,udev/rules.d} and the settings in /etc.
+# land in /usr/lib/{systemd/system,sysusers.d,tmpfiles.d,udev/rules.d} and the settings in /etc;
+# the package (debian/rules) puts the unit and the udev rules in /lib, as Debian 12 does.
 set(RANGEFINDER_UNITDIR lib/systemd/system CACHE STRING "systemd units, under the prefix")
 set(RANGEFINDER_UDEVDIR lib/udev/rules.d CACHE STRING "udev rules, under the prefix")
 
@@ -27,10 +28,14 @@ if(BUILD_TESTING)
                      ${CMAKE_CURRENT_BINARY_DIR}/check/rangefinderd.service)
     set_tests_properties(systemd_unit_exposure_at_most_2 PROPERTIES LABELS unit)
     # `cmake --install` into a staging folder puts every file where the unit looks for it.
+    foreach(dir UNITDIR UDEVDIR) # relative ones are under the prefix, absolute ones as given
+        cmake_path(ABSOLUTE_PATH RANGEFINDER_${dir} BASE_DIRECTORY ${CMAKE_INSTALL_PREFIX}
+                   OUTPUT_VARIABLE ${dir}_full)
+    endforeach()
     add_test(NAME install_layout
              COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/check_install.sh ${PROJECT_BINARY_DIR}
                      ${CMAKE_INSTALL_PREFIX} ${CMAKE_INSTALL_FULL_BINDIR}
-                     ${CMAKE_INSTALL_FULL_SYSCONFDIR})
+                     ${CMAKE_INSTALL_FULL_SYSCONFDIR} ${UNITDIR_full} ${UDEVDIR_full})
     set_tests_properties(install_layout PROPERTIES LABELS unit)
     if(TARGET rangefinderd) # app/daemon is added before this folder
         add_test(NAME systemd_unit_verifies COMMAND systemd-analyze verify
