@@ -1,15 +1,21 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Installs the Debian packages listed in debian-packages.txt (apt-get; needs root): what the
-# build needs, and with --tests also what the tests need. Skips the network entirely when
-# every one of them is already installed.
+# build needs, with --packaging also what the package builds need, with --tests everything.
+# Skips the network entirely when every one of them is already installed.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-if [ "${1:-}" = "--tests" ]; then
-    mapfile -t pkgs < <(sed -e 's/#.*//' -e '/^\s*$/d' -e '/^\[tests\]/d' "$here/debian-packages.txt")
-else
-    mapfile -t pkgs < <(sed -e 's/#.*//' -e '/^\[tests\]/,$d' -e '/^\s*$/d' "$here/debian-packages.txt")
-fi
+case "${1:-}" in
+--tests) sections="build packaging tests" ;;
+--packaging) sections="build packaging" ;;
+"") sections=build ;;
+*) echo "usage: install_deps.sh [--packaging | --tests]" >&2; exit 2 ;;
+esac
+mapfile -t pkgs < <(awk -v want=" $sections " '
+    BEGIN { section = "build" }
+    /^\[[a-z]+\]/ { section = substr($1, 2, length($1) - 2); next }
+    { sub(/#.*/, ""); gsub(/^[ \t]+|[ \t]+$/, "") }
+    $0 != "" && index(want, " " section " ") { print }' "$here/debian-packages.txt")
 missing=()
 for p in "${pkgs[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
