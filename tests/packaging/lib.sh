@@ -176,7 +176,7 @@ pkg_build_native() {
         cd "$top/rangefinder"
         eval "$(pkg_build_env "$options" "$labels" "$(pkg_cache_root)/ccache-amd64")"
         dpkg-buildpackage --build=source,any -uc -us ${profiles:+-P"$profiles"}
-    )
+    ) || return 1
     pkg_collect "$top" "$out"
     exec {lock}>&-
 }
@@ -200,7 +200,7 @@ pkg_build_cross() {
     mkdir -p "$ccache_dir"
     pkg_build_env "$options" "$labels" /ccache >"$scratch/upper/build/env.sh"
     pkg_in_overlay "$chroot" "$scratch" "$ccache_dir" ". /build/env.sh && cd /build/rangefinder &&
-        dpkg-buildpackage -a $arch -B -uc -us -Pcross${profiles:+,$profiles}"
+        dpkg-buildpackage -a $arch -B -uc -us -Pcross${profiles:+,$profiles}" || return 1
     pkg_collect "$scratch/upper/build" "$out"
     pkg_copy_executables "$scratch/upper/build/rangefinder/obj-"* "$out/build-$arch"
 }

@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/cli/cli.h"
+#include "app/version/version.h"
 #include "tests/unit/cli/run_cli.h"
 #include "tests/unit/support/synth.h"
 #include "tests/unit/support/temp_dir.h"
@@ -415,9 +416,10 @@ TEST(AnUnknownSubcommand, IsAUsageError) {
 TEST(TheVersionFlag, PrintsTheVersionOnALine) {
     const Outcome r = rangefinder({"--version"});
     EXPECT_EQ(r.code, 0);
+    EXPECT_EQ(r.out, "rangefinder " + std::string(version()) + "\n");
+    // git describe's 0.1.0-3-gabc1234+dirty, or a package's 0.1.0+git3.gabc1234.dirty
     EXPECT_THAT(r.out,
-                ::testing::MatchesRegex(
-                    "rangefinder [0-9]+\\.[0-9]+\\.[0-9]+(-[0-9]+-g[0-9a-f]+)?(\\+dirty)?\n"));
+                ::testing::MatchesRegex("rangefinder [0-9]+\\.[0-9]+\\.[0-9]+[-+.~0-9a-z]*\n"));
 }
 
 } // namespace

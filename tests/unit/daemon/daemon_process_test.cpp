@@ -160,13 +160,13 @@ TEST(TheDaemon, WithACalibrationProfileItCannotReadExits78NamingIt) {
     EXPECT_THAT(d.err(), HasSubstr("ranging.profile: " + (dir / "missing.toml").string()));
 }
 
+// A press waits as long as ten pairs take, so a test can expect n=10 however slow the machine:
+// under qemu-user (the arm64 build's tests) the daemon measures about one pair a second.
+constexpr const char* kPatientPress = "[measure]\nring_max_age_ms = 60000\ntimeout_ms = 60000\n";
+
 TEST(TheDaemon, TellsSystemdItIsReadyStoresAPressAndStopsCleanly) {
     test::TempDir dir;
-    // The press waits as long as it takes for ten pairs: under qemu-user (the arm64 build's
-    // tests) the daemon measures about one pair a second, not thirty.
-    const auto cfg =
-        dir.write("rf.toml", replaySettings(dir) + "[measure]\nring_max_age_ms = 60000\n"
-                                                   "timeout_ms = 60000\n");
+    const auto cfg = dir.write("rf.toml", replaySettings(dir) + kPatientPress);
     NotifySocket notify(dir / "notify.sock");
     Daemon d({"--config", cfg.string()},
              {"NOTIFY_SOCKET=" + notify.path().string(), "WATCHDOG_USEC=500000"}, dir.path());
@@ -218,7 +218,9 @@ TEST(TheDaemon, KeepsMeasuringWithoutAUsableHistory) {
 
 TEST(TheDemo, UnattendedPressesOncePrintsTheResultAndExitsZero) {
     test::TempDir dir;
-    Daemon d({"--demo", RANGEFINDER_TEST_DATA_DIR "/sample", "--state-dir", dir.path().string()},
+    const auto cfg = dir.write("rf.toml", kPatientPress);
+    Daemon d({"--demo", RANGEFINDER_TEST_DATA_DIR "/sample", "--state-dir", dir.path().string(),
+              "--config", cfg.string()},
              {}, dir.path());
     EXPECT_EQ(d.wait(60s), 0) << d.err();
     EXPECT_THAT(d.out(), HasSubstr("cm"));

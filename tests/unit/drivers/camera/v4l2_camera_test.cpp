@@ -361,7 +361,9 @@ TEST_F(AV4l2Camera, StampsFramesAtDequeueWhenTheDriverClockIsNotMonotonic) {
 class ACorruptFrame : public AV4l2Camera {
 protected:
     void expectDroppedThenNextDelivered(V4l2Camera& camera) {
-        auto frame = camera.next(100ms);
+        // The fake device has both frames queued at once; the time is the two JPEG decodes,
+        // some 10 ms here and over 100 ms under qemu-user on a busy machine.
+        auto frame = camera.next(5s);
         ASSERT_TRUE(frame) << frame.error().message;
         EXPECT_EQ(frame->sequence, 2U) << "the good frame after the bad one";
         EXPECT_EQ(camera.stats().corrupt, 1U);
