@@ -32,12 +32,14 @@ version=$(dpkg-deb -f "$deb" Version)
 check_lintian() {
     local changes
     changes=$(ls "$dir"/rangefinder_"${version}"_"$arch".changes)
-    lintian --fail-on error,warning --show-overrides --info "$changes"
+    lintian --allow-root --fail-on error,warning --show-overrides --info "$changes"
     echo "check_deb: lintian: no error or warning that is not overridden ($(basename "$changes"))"
 }
 
 # Every ELF file in the package has Debian's hardening (PIE, stack protector, fortify, RELRO,
-# BIND_NOW); every compiler and linker line of the build log has the flags (blhc).
+# BIND_NOW); every compiler and linker line of the build log has the flags (blhc). Not control
+# flow protection: Debian 12's dpkg-buildflags has none (dpkg 1.22's `branch` feature came
+# later), and hardening-check looks for x86 CET only.
 check_hardening() {
     local tmp f elves=0
     tmp=$(mktemp -d)
@@ -45,7 +47,7 @@ check_hardening() {
     dpkg-deb -x "$deb" "$tmp"
     while IFS= read -r -d '' f; do
         file -b "$f" | grep -q '^ELF' || continue
-        hardening-check "$f"
+        hardening-check --nocfprotection "$f" 2> >(grep -v "can't disassemble" >&2)
         elves=$((elves + 1))
     done < <(find "$tmp" -type f -print0)
     [ "$elves" -gt 0 ] || { echo "check_deb: no ELF file in $deb"; return 1; }
