@@ -32,8 +32,12 @@ version=$(dpkg-deb -f "$deb" Version)
 check_lintian() {
     local changes
     changes=$(ls "$dir"/rangefinder_"${version}"_"$arch".changes)
-    lintian --allow-root --fail-on error,warning --show-overrides --info "$changes"
-    echo "check_deb: lintian: no error or warning that is not overridden ($(basename "$changes"))"
+    # (not --show-overrides: with it lintian 2.116 exits 2 on overridden tags)
+    lintian --allow-root --fail-on error,warning --info "$changes"
+    echo "check_deb: lintian: no error or warning that is not overridden ($(basename "$changes"));" \
+        "overridden, with the reasons in debian/*lintian-overrides:"
+    grep -hv '^#' "$src"/debian/*lintian-overrides "$src"/debian/source/lintian-overrides \
+        2>/dev/null | sed 's/^/  /' || true
 }
 
 # Every ELF file in the package has Debian's hardening (PIE, stack protector, fortify, RELRO,
