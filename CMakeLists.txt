@@ -17,6 +17,8 @@ option(RANGEFINDER_WERROR "Treat compiler warnings as errors" OFF)
 option(RANGEFINDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RANGEFINDER_TSAN "Build with ThreadSanitizer (the threaded units: ctest -L threads)" OFF)
 option(BUILD_TESTING "Build the tests" ON)
+# The package build (debian/rules) leaves the benchmarks out: a packager runs the unit tests.
+option(RANGEFINDER_BENCHMARKS "Build the benchmarks (ctest label bench)" ON)
 
 include(GNUInstallDirs)
 include(cmake/layers.cmake)
