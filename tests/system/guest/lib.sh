@@ -156,7 +156,8 @@ rig_vivid_node() {
 # loopback on both: capture input 3 (HDMI) and output 1 (HDMI), DV timings index 0, YUYV at
 # 640x480 on both sides, loop_video=1 and osd_text_mode=2 (no text drawn over the frame).
 # The left camera is instance 0, the right one instance 1; /dev/rangefinder/{left,right}
-# point at the capture nodes, as the project's udev rules do on the device.
+# point at the capture nodes, as the project's udev rules do on the device (made here, or by
+# udev itself with RIG_CAMERA_LINKS=udev: the arm64 guest runs the package's rules).
 rig_vivid_load() {
     modprobe vivid n_devs=2 node_types=0x101,0x101 || return 1
     local i side cap out
@@ -179,6 +180,7 @@ rig_vivid_load() {
         rig_env_set "RIG_${side}_CAP" "$cap"
         rig_env_set "RIG_${side}_OUT" "$out"
     done
+    [ "${RIG_CAMERA_LINKS:-}" != udev ] || return 0
     mkdir -p /dev/rangefinder
     ln -sfn "$RIG_LEFT_CAP" /dev/rangefinder/left
     ln -sfn "$RIG_RIGHT_CAP" /dev/rangefinder/right
@@ -299,7 +301,7 @@ rig_feeder_start() {
     [ "$side" = left ] && out=$RIG_LEFT_OUT
     rm -f "$RIG_STATE/feeder-$side.ready"
     printf '%s\0' --hold "$hold" ${select:+--rows "$select"} "$1" >"$RIG_STATE/feeders/$side"
-    rig_spawn "feeder-$side" "$RIG_TOOLS_DIR/rig_frame_feeder" --device "$out" --hold "$hold" \
+    rig_spawn "feeder-$side" "${RIG_FRAME_FEEDER:-$RIG_TOOLS_DIR/rig_frame_feeder}" --device "$out" --hold "$hold" \
         --ready-file "$RIG_STATE/feeder-$side.ready" "${files[@]}"
     [ $wait -eq 0 ] || rig_feeder_wait "$side"
 }
@@ -414,8 +416,14 @@ rig_gpio_irq() { # rig_gpio_irq VAR
 # --- LCD bus: i2c-stub -------------------------------------------------------------------
 # i2c-dev and i2c-stub with one chip at 0x27 (the PCF8574 backpack's address): /dev/i2c-N
 # takes SMBus transfers, and the smbus_write trace event logs each byte the driver sends.
+# i2c-stub is the kernel's, or the module $RIG_I2C_STUB_KO (built out of tree for arm64).
 rig_i2c_setup() {
-    modprobe i2c-dev && modprobe i2c-stub chip_addr=$RIG_LCD_ADDR || return 1
+    modprobe i2c-dev || return 1
+    if [ -n "${RIG_I2C_STUB_KO:-}" ]; then
+        [ -d /sys/module/i2c_stub ] || insmod "$RIG_I2C_STUB_KO" chip_addr=$RIG_LCD_ADDR || return 1
+    else
+        modprobe i2c-stub chip_addr=$RIG_LCD_ADDR || return 1
+    fi
     local a name
     for a in /sys/class/i2c-adapter/i2c-*; do
         read -r name <"$a/name"

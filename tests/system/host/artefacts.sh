@@ -53,68 +53,103 @@ rig_kernel_image() {
     if [ -f "$out" ]; then echo "$out"; else echo "$vmlinuz"; fi
 }
 
-# Builds gpio-sim.ko for kernel $1 into cache dir $2 and prints its path. Debian does not
-# build CONFIG_GPIO_SIM, and CONFIG_IRQ_SIM is off too, so the module links gpio-sim.c with
-# kernel/irq/irq_sim.c from linux-source; irq_to_desc() is not exported to modules, hence the
-# one-line change to generic_handle_irq(), and irq_sim's exports are dropped because the
-# module is their only user. A kernel that ships gpio-sim itself needs none of this.
+# Builds gpio-sim.ko for kernel $1 into cache dir $2 and prints its path ("builtin" when the
+# kernel ships it). Debian builds neither CONFIG_GPIO_SIM nor CONFIG_IRQ_SIM: see
+# rig_build_module.
 rig_build_gpio_sim() {
     local kver=$1 cache=$2
     if modinfo -k "$kver" -n gpio-sim >/dev/null 2>&1; then
         echo "builtin"
         return
     fi
+    rig_build_module gpio-sim "$kver" "/lib/modules/$kver/build" "$cache"
+}
+
+# rig_build_module gpio-sim|i2c-stub KVER KBUILD-DIR CACHE-DIR [MAKE-ARG...]: builds that
+# driver out of tree from /usr/src/linux-source-<major.minor>.tar.xz against the kernel
+# headers in KBUILD-DIR (MAKE-ARGs such as ARCH=arm64 CROSS_COMPILE=aarch64-linux-gnu- for a
+# cross build), caches it in CACHE-DIR under a hash of its inputs and prints the .ko's path.
+# gpio-sim needs kernel/irq/irq_sim.c linked in (no CONFIG_IRQ_SIM either); irq_to_desc() is
+# not exported to modules, hence the one-line change handle_simple_irq(irq_to_desc(n)) ->
+# generic_handle_irq_safe(n), and irq_sim's exports are dropped because the module is their
+# only user. i2c-stub is the file as it is (Debian's arm64 kernel does not build it).
+rig_build_module() {
+    local name=$1 kver=$2 kbuild=$3 cache=$4
+    shift 4
     local tarball
     tarball=/usr/src/linux-source-$(echo "$kver" | cut -d. -f1,2).tar.xz
     [ -f "$tarball" ] || { echo "rig: no $tarball (package linux-source-6.1)" >&2; return 1; }
     local key
-    key=$(cat "/lib/modules/$kver/build/Module.symvers" <(declare -f rig_build_gpio_sim) \
-        <(stat -c '%n %s %Y' "$tarball") | sha256sum | cut -c1-16)
-    local dir=$cache/gpio-sim-$key
-    if [ -f "$dir/gpio-sim.ko" ]; then
-        echo "$dir/gpio-sim.ko"
+    key=$(cat "$kbuild/Module.symvers" <(declare -f rig_build_module rig_module_tree) \
+        <(stat -c '%n %s %Y' "$tarball") <(echo "$name $*") | sha256sum | cut -c1-16)
+    local dir=$cache/$name-$key
+    if [ -f "$dir/$name.ko" ]; then
+        echo "$dir/$name.ko"
         return
     fi
     rm -rf "$dir" "$dir.tmp"
     mkdir -p "$dir.tmp"
-    local top
-    top=$(basename "$tarball" .tar.xz)
-    tar -xJf "$tarball" -C "$dir.tmp" "$top/drivers/gpio/gpio-sim.c" "$top/drivers/gpio/gpiolib.h" \
-        "$top/kernel/irq/irq_sim.c" >&2
     (
-        cd "$dir.tmp"
-        mv "$top/drivers/gpio/gpio-sim.c" gpio_sim_main.c
-        mv "$top/drivers/gpio/gpiolib.h" gpiolib.h
-        sed -e 's/handle_simple_irq(irq_to_desc(irqnum))/generic_handle_irq(irqnum)/' \
-            -e '/^EXPORT_SYMBOL_GPL(/d' "$top/kernel/irq/irq_sim.c" >irq_sim.c
-        grep -q 'generic_handle_irq(irqnum)' irq_sim.c ||
-            { echo "rig: irq_sim.c no longer has the line to patch" >&2; exit 1; }
-        rm -rf "$top"
-        printf 'obj-m := gpio-sim.o\ngpio-sim-y := gpio_sim_main.o irq_sim.o\n' >Kbuild
-        make -s -C "/lib/modules/$kver/build" M="$PWD" modules >build.log 2>&1 ||
-            { cat build.log >&2; exit 1; }
+        cd "$dir.tmp" && rig_module_tree "$name" "$tarball" &&
+            make -s -C "$kbuild" M="$PWD" "$@" modules >build.log 2>&1 ||
+            { cat build.log >&2 2>/dev/null; exit 1; }
     ) || return 1
     mv "$dir.tmp" "$dir"
-    echo "$dir/gpio-sim.ko"
+    echo "$dir/$name.ko"
+}
+# rig_module_tree NAME TARBALL: the sources and Kbuild file of module NAME in the current
+# folder (rig_build_module).
+rig_module_tree() {
+    local top
+    top=$(basename "$2" .tar.xz)
+    case $1 in
+    gpio-sim)
+        tar -xJf "$2" "$top/drivers/gpio/gpio-sim.c" "$top/drivers/gpio/gpiolib.h" \
+            "$top/kernel/irq/irq_sim.c" >&2 || return 1
+        mv "$top/drivers/gpio/gpio-sim.c" gpio_sim_main.c
+        mv "$top/drivers/gpio/gpiolib.h" gpiolib.h
+        sed -e 's/handle_simple_irq(irq_to_desc(irqnum))/generic_handle_irq_safe(irqnum)/' \
+            -e '/^EXPORT_SYMBOL_GPL(/d' "$top/kernel/irq/irq_sim.c" >irq_sim.c
+        grep -q 'generic_handle_irq_safe(irqnum)' irq_sim.c ||
+            { echo "rig: irq_sim.c no longer has the line to patch" >&2; return 1; }
+        printf 'obj-m := gpio-sim.o\ngpio-sim-y := gpio_sim_main.o irq_sim.o\n' >Kbuild
+        ;;
+    i2c-stub)
+        tar -xJf "$2" "$top/drivers/i2c/i2c-stub.c" >&2 || return 1
+        mv "$top/drivers/i2c/i2c-stub.c" i2c-stub.c
+        echo 'obj-m := i2c-stub.o' >Kbuild
+        ;;
+    *) echo "rig: no recipe for module $1" >&2; return 1 ;;
+    esac
+    rm -rf "$top"
 }
 
 # Builds the initramfs for kernel $1 into cache dir $2 and prints its path: static busybox,
-# the rig's /init and the virtio/9p modules it needs to mount the host root (with their
-# dependencies from modules.dep via modprobe --show-depends). Everything else is loaded later
-# by the host's own modprobe inside the chroot.
+# the rig's /init and the virtio/9p modules it needs to mount the host root. Everything else
+# is loaded later by the host's own modprobe inside the chroot.
 rig_build_initramfs() {
-    local kver=$1 cache=$2 here
+    local kver=$1 cache=$2 here busybox
     here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-    local busybox
     busybox=$(command -v busybox) || { echo "rig: no busybox (package busybox-static)" >&2; return 1; }
+    rig_initramfs_cpio "$cache" "$here/initramfs/init" "$busybox" / "$kver" \
+        virtio_pci 9pnet_virtio 9p
+}
+
+# rig_initramfs_cpio CACHE-DIR INIT BUSYBOX MODULE-ROOT KVER MODULE...: an uncompressed cpio
+# of a static BUSYBOX, INIT as /init and the MODULEs of kernel KVER under MODULE-ROOT (/ for
+# the host's, or an unpacked kernel's tree of any architecture) with their dependencies from
+# its modules.dep (modprobe --show-depends), decompressed for busybox's insmod and listed in
+# /etc/rig-modules in load order; cached in CACHE-DIR under a hash of them. Prints its path.
+rig_initramfs_cpio() {
+    local cache=$1 init=$2 busybox=$3 base=$4 kver=$5
+    shift 5
     if readelf -l "$busybox" 2>/dev/null | grep -q 'program interpreter'; then
         echo "rig: $busybox is not static (install busybox-static)" >&2
         return 1
     fi
-    local modules="virtio_pci 9pnet_virtio 9p"
     local key
-    key=$(cat "$here/initramfs/init" <(declare -f rig_build_initramfs) "$busybox" \
-        "/lib/modules/$kver/modules.dep" <(echo "$modules") | sha256sum | cut -c1-16)
+    key=$(cat "$init" <(declare -f rig_initramfs_cpio) "$busybox" \
+        "$base/lib/modules/$kver/modules.dep" <(echo "$*") | sha256sum | cut -c1-16)
     local out=$cache/initramfs-$key.cpio
     if [ -f "$out" ]; then
         echo "$out"
@@ -124,15 +159,16 @@ rig_build_initramfs() {
     root=$(mktemp -d "$cache/initramfs.XXXXXX")
     mkdir -p "$root"/{bin,dev,proc,sys,host,out,etc}
     cp "$busybox" "$root/bin/busybox"
-    cp "$here/initramfs/init" "$root/init"
+    cp "$init" "$root/init"
     chmod 755 "$root/init"
     local m line path
     : >"$root/etc/rig-modules"
-    for m in $modules; do
-        modprobe -S "$kver" --show-depends "$m" | while read -r line path _; do
+    for m in "$@"; do
+        modprobe -d "$base" -S "$kver" --show-depends "$m" | while read -r line path _; do
             [ "$line" = insmod ] || continue
             local ko=${path%.xz}
             ko=${ko%.zst}
+            ko=${ko#"${base%/}"}
             grep -qxF "$ko" "$root/etc/rig-modules" && continue
             mkdir -p "$root$(dirname "$ko")"
             # busybox insmod takes plain .ko files only.
