@@ -56,3 +56,16 @@ add_test(NAME system_power_cut_catches_unsynced_commits
 set_tests_properties(system_power_cut_catches_unsynced_commits PROPERTIES
     LABELS "system;durability" TIMEOUT 150 RUN_SERIAL TRUE FIXTURES_REQUIRED rig_artefacts
     PASS_REGULAR_EXPRESSION "lost=[1-9]")
+
+# The arm64 guest (arm64/boot.sh, label system_arm64): Debian 12 arm64 booted with systemd
+# under TCG installs the arm64 package (tests/packaging's fixture deb_arm64, in deb/) and runs
+# its scenarios. The artefacts first (kernel, modules, initrd and image, cached under
+# /var/cache/rangefinder-ci: a fresh image is about 10 minutes), then one boot within --budget.
+set(arm64_boot ${CMAKE_CURRENT_SOURCE_DIR}/arm64/boot.sh --deb ${PROJECT_BINARY_DIR}/deb
+               --build-dir ${PROJECT_BINARY_DIR})
+add_test(NAME system_arm64_artefacts COMMAND ${arm64_boot} --prepare)
+set_tests_properties(system_arm64_artefacts PROPERTIES LABELS system_arm64 TIMEOUT 1800
+                     RUN_SERIAL TRUE FIXTURES_SETUP arm64_artefacts FIXTURES_REQUIRED deb_arm64)
+add_test(NAME system_arm64 COMMAND ${arm64_boot} --budget 600)
+set_tests_properties(system_arm64 PROPERTIES LABELS system_arm64 TIMEOUT 630 RUN_SERIAL TRUE
+                     FIXTURES_REQUIRED "deb_arm64;arm64_artefacts")
