@@ -72,6 +72,7 @@ a64_build_kernel() {
     sed -i "s|^include /usr/src/|include $dir/root/usr/src/|" \
         "$dir.tmp/root/usr/src/linux-headers-$kver/Makefile"
     rm -rf "$dir.tmp/debs"
+    echo "$kver=$ver" >"$dir.tmp/version"
     mv "$dir.tmp" "$dir"
     # The include names the final folder: right only after the move.
     grep -q "include $dir/root/usr/src/linux-headers-$common/Makefile" "$dir/root/usr/src/linux-headers-$kver/Makefile" ||
@@ -163,8 +164,11 @@ EOF
 a64_build_image() {
     local kver=$1 kdir=$2 deb=$3 pkgs
     pkgs=$(a64_image_packages "$deb" | paste -sd, -) || return 1
+    # The kernel by its version (in the modules' folder name), not its cache folder: a new
+    # recipe for the kernel's folder does not make a new image.
     local dir
-    dir=$A64_CACHE/arm64-image-$(a64_key a64_build_image a64_image_customize "$pkgs" "$kdir")
+    dir=$A64_CACHE/arm64-image-$(a64_key a64_build_image a64_image_customize "$pkgs" \
+        "$(cat "$kdir/version")")
     if [ -f "$dir/rootfs.img" ]; then
         echo "$dir/rootfs.img"
         return
