@@ -100,12 +100,13 @@ a64_build_initrd() {
         virtio_pci virtio_blk ext4
 }
 
-# a64_deb_packages DEB: the packages DEB's Depends, Pre-Depends and Recommends name (the first
-# of each alternative, without versions), one a line, sorted: what the image must hold for
-# `apt-get install ./DEB` to need no network.
+# a64_deb_packages DEB: the packages DEB's Pre-Depends and Depends name (the first of each
+# alternative, without versions), one a line, sorted: what the image must hold for `apt-get
+# install ./DEB` to need no network. Not its Recommends: the image keeps no package lists, so
+# apt, knowing none of them, leaves them out (as it says in apt.log).
 a64_deb_packages() {
     local field
-    for field in Pre-Depends Depends Recommends; do dpkg-deb -f "$1" "$field"; done | tr ',' '\n' |
+    for field in Pre-Depends Depends; do dpkg-deb -f "$1" "$field"; done | tr ',' '\n' |
         sed -e 's/|.*//' -e 's/(.*)//' -e 's/:any//' -e 's/[[:space:]]//g' -e '/^$/d' | sort -u
 }
 
@@ -113,6 +114,13 @@ a64_deb_packages() {
 a64_image_packages() {
     { sed -e 's/#.*//' -e '/^\s*$/d' "$A64_HERE/image-packages.txt"; a64_deb_packages "$1"; } |
         tr -d ' ' | sort -u
+}
+
+# a64_image_closure PACKAGE...: every package apt would install for them on an empty arm64
+# system, one a line, sorted: what the image's key hashes, so two package lists that come to
+# the same packages share one image.
+a64_image_closure() {
+    a64_apt -s -o Dpkg::Options::=--force-all install "$@" 2>/dev/null | awk '/^Inst /{ print $2 }' | sort
 }
 
 # a64_image_customize ROOT KVER KERNEL-DIR: mmdebstrap's customize hook (run on the host): the
@@ -157,7 +165,8 @@ EOF
 }
 
 # a64_build_image KVER KERNEL-DIR DEB: the guest's root filesystem, a 2 GiB raw ext4 image
-# (A64_CACHE/arm64-image-H/rootfs.img, H: the package list, this recipe and the kernel):
+# (A64_CACHE/arm64-image-H/rootfs.img, H: the packages (a64_image_closure), this recipe and
+# the kernel):
 # mmdebstrap's arm64 minbase with a64_image_packages (maintainer scripts under qemu-user,
 # eatmydata while it builds; no docs, man pages or locales), customized by a64_image_customize,
 # then `mke2fs -d`. Prints the image's path.
@@ -166,8 +175,14 @@ a64_build_image() {
     pkgs=$(a64_image_packages "$deb" | paste -sd, -) || return 1
     # The kernel by its version (in the modules' folder name), not its cache folder: a new
     # recipe for the kernel's folder does not make a new image.
-    local dir
-    dir=$A64_CACHE/arm64-image-$(a64_key a64_build_image a64_image_customize "$pkgs" \
+    local closure dir
+    # shellcheck disable=SC2046 # one word a package
+    closure=$(a64_image_closure $(a64_image_packages "$deb"))
+    if [ -z "$closure" ]; then
+        echo "arm64: apt cannot resolve the image's packages: $pkgs" >&2
+        return 1
+    fi
+    dir=$A64_CACHE/arm64-image-$(a64_key a64_build_image a64_image_customize "$closure" \
         "$(cat "$kdir/version")")
     if [ -f "$dir/rootfs.img" ]; then
         echo "$dir/rootfs.img"
