@@ -6,10 +6,10 @@
 #                              [--scenario-timeout S] [--smp N] [--prepare]
 #                              [--negative-control mask] [SCENARIO...]
 #
-# FILE is rangefinder_<ver>_arm64.deb, or the folder holding it. SCENARIO: names (globs) of scenarios in arm64/
-# scenarios or the kernel rig's scenarios/ (default: the two rig self-checks it shares, then
-# every arm64 scenario; 90_poweroff_press, which stops the guest, always runs last when
-# chosen). --prepare only builds the cached artefacts. --timeout bounds the guest (540 s),
+# FILE is rangefinder_<ver>_arm64.deb, or the folder holding it. SCENARIO: names (globs) of
+# the kernel rig's self-checks 01_rig_gpio_edges and 02_rig_lcd_trace and of the scenarios in
+# arm64/scenarios (default: all, in that order; 90_poweroff_press, which stops the guest,
+# always runs last when chosen). --prepare only builds the cached artefacts. --timeout bounds the guest (720 s),
 # --budget the whole run (the guest gets what is left). --negative-control mask masks the
 # unit before the install, so the package cannot start the service: the run must fail.
 # Exit status 0 only when every scenario passed and the guest powered off by itself.
@@ -18,9 +18,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 source_dir=$(cd "$here/../../.." && pwd)
 build_dir=$source_dir/build
 deb=${RANGEFINDER_ARM64_DEB:-}
-timeout_s=540
+timeout_s=720
 budget_s=
-scenario_timeout_s=150
+scenario_timeout_s=300
 smp=2
 prepare=0
 negative=
@@ -40,7 +40,7 @@ while [ $# -gt 0 ]; do
     *) patterns+=("$1"); shift ;;
     esac
 done
-[ ${#patterns[@]} -gt 0 ] || patterns=(01_rig_gpio_edges 02_rig_lcd_trace "[1-9]?_*")
+[ ${#patterns[@]} -gt 0 ] || patterns=("*")
 case $negative in '' | mask) ;; *) echo "arm64: --negative-control takes 'mask'" >&2; exit 2 ;; esac
 [ -d "$deb" ] && deb=$(find "$deb" -maxdepth 1 -name 'rangefinder_*_arm64.deb' | sort | tail -n1)
 if [ -z "$deb" ] || [ ! -f "$deb" ]; then
@@ -52,7 +52,9 @@ deb=$(realpath "$deb")
 # The scenarios, by host path, and the one that powers off (run last by guest/main.sh).
 scenarios=()
 poweroff=
-for f in "$source_dir"/tests/system/scenarios/*.sh "$here"/scenarios/*.sh; do
+shared=(01_rig_gpio_edges 02_rig_lcd_trace) # the kernel rig's self-checks it runs too
+for f in "${shared[@]/#/$source_dir/tests/system/scenarios/}" "$here"/scenarios/*.sh; do
+    f=${f%.sh}.sh
     name=$(basename "$f" .sh)
     for p in "${patterns[@]}"; do
         # shellcheck disable=SC2053 # the pattern is meant to glob
@@ -110,6 +112,7 @@ guest_path() { echo "/rig/src${1#"$source_dir"}"; }
     echo "export RIG_GPIO_SIM_KO=/rig/out/modules/gpio-sim.ko"
     echo "export RIG_I2C_STUB_KO=/rig/out/modules/i2c-stub.ko"
     echo "export RIG_CAMERA_LINKS=udev"
+    echo "export RIG_KEEP_TRACE=1"
     echo "export RIG_LCD_DECODER=/rig/src/tests/system/arm64/guest/lcd_decode_remote.sh"
     echo "export RIG_FRAME_FEEDER=/rig/src/tests/system/arm64/guest/frame_feeder.sh"
     echo "export RIG_SCENARIO_TIMEOUT='$scenario_timeout_s'"

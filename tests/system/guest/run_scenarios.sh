@@ -42,8 +42,9 @@ for s in $RIG_SCENARIOS; do
     if ! rig_devices_ensure >"$RIG_SCENARIO_DIR/ensure.log" 2>&1; then
         reason="devices could not be restored: $(tail -n1 "$RIG_SCENARIO_DIR/ensure.log")"
     else
-        # The shared daemon's LCD is decoded from its first byte: no clearing while it runs.
-        rig_alive shared-daemon || rig_trace_clear
+        # The shared daemon's LCD is decoded from its first byte: no clearing while it runs
+        # (nor ever with RIG_KEEP_TRACE=1: the arm64 guest's service runs across scenarios).
+        rig_alive shared-daemon || [ "${RIG_KEEP_TRACE:-0}" = 1 ] || rig_trace_clear
         rig_trace_mark "scenario $name"
         rig_lines "$RIG_DAEMON_LOG" daemon_from
         echo "--- $name"

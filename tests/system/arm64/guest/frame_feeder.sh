@@ -25,6 +25,7 @@ feed=/run/rig/feed-${device##*/}.yuyv
 for f in "${frames[@]}"; do
     for ((i = 0; i < hold; i++)); do cat "$f" >>"$feed" || exit 2; done
 done
-# v4l2-ctl prints ">" per frame written: the first one makes the ready file.
+# v4l2-ctl prints ">" on stderr per frame written: the first one makes the ready file; the
+# rest goes on to this program's output.
 exec v4l2-ctl -d "$device" --stream-out-mmap=4 --stream-from="$feed" --stream-loop \
-    > >(read -r -n1 _ && : >"$ready"; cat >/dev/null)
+    2> >(read -r -n1 _ && : >"$ready"; cat)

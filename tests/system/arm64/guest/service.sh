@@ -137,10 +137,10 @@ a64_slow_camera_frames() {
     done
 }
 # a64_history VAR: VAR=the readings in the history, "id status distance" newest first, joined
-# by ";" (rangefinder history --json, run as root).
+# by ";" (sqlite3 read-only: the CLI loads OpenCV, 20 s a start under TCG here).
 a64_history() {
     local _a64_h
-    _a64_h=$("$RIG_CLI" history --db "$RIG_DAEMON_HISTORY" --json |
-        jq -r '"\(.id) \(.status) \(.distance_cm)"' | paste -sd';' -) || return 1
+    _a64_h=$(sqlite3 -separator ' ' "file:$RIG_DAEMON_HISTORY?mode=ro" \
+        'SELECT id, status, distance_cm FROM readings ORDER BY id DESC' | paste -sd';' -) || return 1
     printf -v "$1" '%s' "$_a64_h"
 }

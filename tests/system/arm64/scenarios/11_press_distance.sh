@@ -24,23 +24,24 @@ rig_check "and the spread and the $RIG_PAIRS_PER_READING pairs below ('$row1')" 
 a64_readings "$RIG_SCENARIO_DIR/readings.jsonl"
 rig_check "journalctl -u rangefinderd -o json has one reading entry" \
     test "$(wc -l <"$RIG_SCENARIO_DIR/readings.jsonl")" = 1
+# One jq for every field (each program started costs seconds under TCG): the fields the
+# README lists that the entry lacks, then the values the checks compare.
+fields='["STATUS","DISTANCE_CM","STDDEV_CM","STDERR_CM","PAIRS","MEASURED","LEFT_AREA","RIGHT_AREA","LATENCY_MS","SKEW_MS","METHOD","HISTORY_ID"]'
+read -r missing status cm pairs unit uid id < <(jq -r --argjson f "$fields" \
+    '. as $e | ([$f[] | "RANGEFINDER_" + . | select(. as $k | $e | has($k) | not)] | join(",") | if . == "" then "none" else . end),
+     .RANGEFINDER_STATUS, .RANGEFINDER_DISTANCE_CM, .RANGEFINDER_PAIRS, ._SYSTEMD_UNIT, ._UID,
+     .RANGEFINDER_HISTORY_ID' "$RIG_SCENARIO_DIR/readings.jsonl" | paste -sd' ' -)
 jq -r 'to_entries[] | select(.key | startswith("RANGEFINDER_")) | "  \(.key)=\(.value)"' \
-    "$RIG_SCENARIO_DIR/readings.jsonl"
-for f in STATUS DISTANCE_CM STDDEV_CM STDERR_CM PAIRS MEASURED LEFT_AREA RIGHT_AREA LATENCY_MS \
-    SKEW_MS METHOD HISTORY_ID; do
-    rig_check "it has RANGEFINDER_$f" \
-        jq -e "has(\"RANGEFINDER_$f\")" "$RIG_SCENARIO_DIR/readings.jsonl" >/dev/null
-done
-field() { jq -r ".RANGEFINDER_$1" "$RIG_SCENARIO_DIR/readings.jsonl"; }
-rig_check "RANGEFINDER_STATUS=ok" test "$(field STATUS)" = ok
-rig_check "RANGEFINDER_DISTANCE_CM is the LCD's ($(field DISTANCE_CM))" rig_near "$(field DISTANCE_CM)" "$lcd" 0.051
-rig_check "RANGEFINDER_PAIRS=$RIG_PAIRS_PER_READING" test "$(field PAIRS)" = "$RIG_PAIRS_PER_READING"
-rig_check "logged by the unit, as rangefinder" \
-    test "$(jq -r '"\(._SYSTEMD_UNIT) \(._UID)"' "$RIG_SCENARIO_DIR/readings.jsonl")" = \
-    "$A64_UNIT $(id -u rangefinder)"
-history=
-rig_check "the history holds it (rangefinder history --json)" a64_history history
-echo "  history: $history"
-read -r hid hstatus hcm <<<"${history%%;*}"
-newest() { [ "$hid" = "$(field HISTORY_ID)" ] && [ "$hstatus" = ok ] && rig_near "$hcm" "$(field DISTANCE_CM)" 0.001; }
-rig_check "its newest row is that reading (id $(field HISTORY_ID), ok, the same distance)" newest
+    "$RIG_SCENARIO_DIR/readings.jsonl" | paste -sd' ' -
+rig_check "it has every RANGEFINDER_* field of the README (missing: ${missing:-?})" test "$missing" = none
+rig_check "RANGEFINDER_STATUS=ok" test "$status" = ok
+rig_check "RANGEFINDER_DISTANCE_CM is the LCD's ($cm)" rig_near "$cm" "$lcd" 0.051
+rig_check "RANGEFINDER_PAIRS=$RIG_PAIRS_PER_READING" test "$pairs" = "$RIG_PAIRS_PER_READING"
+rig_check "logged by the unit ($unit), as rangefinder (uid $uid)" \
+    test "$unit $uid" = "$A64_UNIT $(id -u rangefinder)"
+rig_check "rangefinder history --json (the packaged CLI) lists it" \
+    eval '"$RIG_CLI" history --db "$RIG_DAEMON_HISTORY" --json --limit 1 >"$RIG_SCENARIO_DIR/history.jsonl"'
+read -r hid hstatus hcm < <(jq -r '"\(.id) \(.status) \(.distance_cm)"' "$RIG_SCENARIO_DIR/history.jsonl")
+echo "  history: ${hid:-none} ${hstatus:-} ${hcm:-}"
+newest() { [ "$hid" = "$id" ] && [ "$hstatus" = ok ] && rig_near "$hcm" "$cm" 0.001; }
+rig_check "as its newest row: the journal's id $id, ok, the same distance" newest
