@@ -66,6 +66,6 @@ set(arm64_boot ${CMAKE_CURRENT_SOURCE_DIR}/arm64/boot.sh --deb ${PROJECT_BINARY_
 add_test(NAME system_arm64_artefacts COMMAND ${arm64_boot} --prepare)
 set_tests_properties(system_arm64_artefacts PROPERTIES LABELS system_arm64 TIMEOUT 1800
                      RUN_SERIAL TRUE FIXTURES_SETUP arm64_artefacts FIXTURES_REQUIRED deb_arm64)
-add_test(NAME system_arm64 COMMAND ${arm64_boot} --budget 780)
-set_tests_properties(system_arm64 PROPERTIES LABELS system_arm64 TIMEOUT 810 RUN_SERIAL TRUE
+add_test(NAME system_arm64 COMMAND ${arm64_boot} --budget 960)
+set_tests_properties(system_arm64 PROPERTIES LABELS system_arm64 TIMEOUT 990 RUN_SERIAL TRUE
                      FIXTURES_REQUIRED "deb_arm64;arm64_artefacts")

@@ -118,9 +118,15 @@ a64_image_packages() {
 
 # a64_image_closure PACKAGE...: every package apt would install for them on an empty arm64
 # system, one a line, sorted: what the image's key hashes, so two package lists that come to
-# the same packages share one image.
+# the same packages share one image. Kept per list and apt lists (resolving takes apt 10-40 s).
 a64_image_closure() {
-    a64_apt -s -o Dpkg::Options::=--force-all install "$@" 2>/dev/null | awk '/^Inst /{ print $2 }' | sort
+    local f
+    f=$A64_CACHE/apt-arm64/closure-$(a64_key "$*" "$(stat -c %Y "$A64_CACHE/apt-arm64/updated" 2>/dev/null)")
+    if [ ! -s "$f" ]; then
+        a64_apt -s install "$@" 2>/dev/null | awk '/^Inst /{ print $2 }' | sort >"$f.tmp" &&
+            mv "$f.tmp" "$f"
+    fi
+    cat "$f"
 }
 
 # a64_image_customize ROOT KVER KERNEL-DIR: mmdebstrap's customize hook (run on the host): the

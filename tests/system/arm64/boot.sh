@@ -9,7 +9,7 @@
 # FILE is rangefinder_<ver>_arm64.deb, or the folder holding it. SCENARIO: names (globs) of
 # the kernel rig's self-checks 01_rig_gpio_edges and 02_rig_lcd_trace and of the scenarios in
 # arm64/scenarios (default: all, in that order; 90_poweroff_press, which stops the guest,
-# always runs last when chosen). --prepare only builds the cached artefacts. --timeout bounds the guest (720 s),
+# always runs last when chosen). --prepare only builds the cached artefacts. --timeout bounds the guest (900 s),
 # --budget the whole run (the guest gets what is left). --negative-control mask masks the
 # unit before the install, so the package cannot start the service: the run must fail.
 # Exit status 0 only when every scenario passed and the guest powered off by itself.
@@ -18,7 +18,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 source_dir=$(cd "$here/../../.." && pwd)
 build_dir=$source_dir/build
 deb=${RANGEFINDER_ARM64_DEB:-}
-timeout_s=720
+timeout_s=900
 budget_s=
 scenario_timeout_s=300
 smp=2
@@ -113,6 +113,7 @@ guest_path() { echo "/rig/src${1#"$source_dir"}"; }
     echo "export RIG_I2C_STUB_KO=/rig/out/modules/i2c-stub.ko"
     echo "export RIG_CAMERA_LINKS=udev"
     echo "export RIG_KEEP_TRACE=1"
+    echo "export RIG_FEEDER_WAIT_S=30" # v4l2-ctl starts slower than the rig's own feeder
     echo "export RIG_LCD_DECODER=/rig/src/tests/system/arm64/guest/lcd_decode_remote.sh"
     echo "export RIG_FRAME_FEEDER=/rig/src/tests/system/arm64/guest/frame_feeder.sh"
     echo "export RIG_SCENARIO_TIMEOUT='$scenario_timeout_s'"
@@ -173,7 +174,7 @@ fi
 console=$out.console.log
 echo "arm64: booting (timeout ${timeout_s} s, console in $console)"
 t=$(now)
-set +e
+set +eu
 timeout -k 5 "$timeout_s" qemu-system-aarch64 -M virt -cpu cortex-a72 -smp "$smp" -m 1024 \
     -accel tcg -nographic -no-reboot -nic none -kernel "$kdir/root/boot/vmlinuz-$kver" \
     -initrd "$initrd" -append 'root=/dev/vda rw console=ttyAMA0 panic=-1 quiet' \
@@ -186,7 +187,7 @@ timeout -k 5 "$timeout_s" qemu-system-aarch64 -M virt -cpu cortex-a72 -smp "$smp
     printf '%s\n' "$line"
 done
 qemu_rc=${PIPESTATUS[0]}
-set -e
+set -eu
 qemu_s=$(elapsed "$t")
 echo "arm64: QEMU ran $qemu_s s (exit $qemu_rc); whole run $(elapsed "$t0") s"
 

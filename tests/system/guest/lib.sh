@@ -305,9 +305,10 @@ rig_feeder_start() {
         --ready-file "$RIG_STATE/feeder-$side.ready" "${files[@]}"
     [ $wait -eq 0 ] || rig_feeder_wait "$side"
 }
-# rig_feeder_wait left|right: waits for a feeder started with --no-wait to stream.
+# rig_feeder_wait left|right: waits (RIG_FEEDER_WAIT_S, 10 s) for a feeder started with
+# --no-wait to stream.
 rig_feeder_wait() {
-    rig_wait_until 10 rig_ready_or_gone "feeder-$1" "$RIG_STATE/feeder-$1.ready"
+    rig_wait_until "${RIG_FEEDER_WAIT_S:-10}" rig_ready_or_gone "feeder-$1" "$RIG_STATE/feeder-$1.ready"
     [ -e "$RIG_STATE/feeder-$1.ready" ] || {
         echo "rig: the $1 feeder did not start:" >&2
         cat "${RIG_SCENARIO_DIR:-/tmp}/feeder-$1.log" >&2

@@ -21,10 +21,11 @@ if [ -z "$device" ] || [ ${#frames[@]} -eq 0 ]; then
     exit 2
 fi
 feed=/run/rig/feed-${device##*/}.yuyv
-: >"$feed"
+held=()
 for f in "${frames[@]}"; do
-    for ((i = 0; i < hold; i++)); do cat "$f" >>"$feed" || exit 2; done
+    for ((i = 0; i < hold; i++)); do held+=("$f"); done
 done
+cat "${held[@]}" >"$feed" || exit 2 # one program: each costs a second under TCG
 # v4l2-ctl prints ">" on stderr per frame written: the first one makes the ready file; the
 # rest goes on to this program's output.
 exec v4l2-ctl -d "$device" --stream-out-mmap=4 --stream-from="$feed" --stream-loop \

@@ -55,8 +55,11 @@ a64_prop_is() {
     local v
     a64_prop "$1" v && [ "$v" = "$2" ]
 }
-# a64_ready: the service runs and says Ready (sd_notify STATUS=Ready, after READY=1).
-a64_ready() { a64_prop_is ActiveState active && a64_prop_is StatusText Ready; }
+# a64_ready: the service is up: active (running), which a Type=notify unit is only after its
+# READY=1. Its StatusText then says what it does (Ready, Showing ok, ...).
+a64_ready() { a64_prop_is ActiveState active && a64_prop_is SubState running; }
+# a64_status_ready: up, and the appliance's status is Ready (waiting for a press).
+a64_status_ready() { a64_ready && a64_prop_is StatusText Ready; }
 # a64_show PROPERTY...: prints them (for the output log).
 a64_show() {
     local p
@@ -120,13 +123,13 @@ EOF
 # a64_link_is SIDE NODE: /dev/rangefinder/SIDE resolves to NODE.
 a64_link_is() { [ "$(readlink -f "/dev/rangefinder/$1")" = "$2" ]; }
 
-# a64_restart: restarts the service and waits up to 90 s for Ready; the LCD is decoded from
+# a64_restart: restarts the service and waits up to 90 s for StatusText=Ready; the LCD is decoded from
 # here on (the "daemon start" trace mark) and the journal from here (rig_daemon_mark).
 a64_restart() {
     rig_daemon_mark
     rig_trace_mark "daemon start"
     systemctl restart "$A64_UNIT" || return 1
-    rig_wait_until 90 a64_ready
+    rig_wait_until 90 a64_status_ready
 }
 # a64_slow_camera_frames: vivid drops 90 % of its frames (the kernel rig's setting: under
 # TCG the capture path would otherwise eat the guest's CPU).

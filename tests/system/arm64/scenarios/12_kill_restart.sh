@@ -4,7 +4,7 @@
 # rig-dataset: tests/data/exp2
 # shellcheck source=../guest/service.sh
 . "$RIG_SOURCE_DIR/tests/system/arm64/guest/service.sh"
-rig_check "the service is Ready" a64_ready
+rig_check "the service is up (active, running: READY=1 came)" a64_ready
 before='' pid='' restarts=
 a64_history before
 a64_prop MainPID pid
@@ -16,7 +16,7 @@ rig_trace_mark "daemon start"
 rig_check "systemctl kill -s KILL kills it" systemctl kill -s KILL "$A64_UNIT"
 rig_check "systemd restarts it (NRestarts $restarts -> $((restarts + 1)))" \
     rig_wait_until 30 a64_prop_is NRestarts $((restarts + 1))
-rig_check "and it is Ready again within 90 s" rig_wait_until 90 a64_ready
+rig_check "and it is Ready again within 90 s (StatusText=Ready)" rig_wait_until 90 a64_status_ready
 a64_show ActiveState SubState StatusText MainPID NRestarts Result
 rig_check "as a new process" eval '! a64_prop_is MainPID "$pid"'
 rig_check "the journal says why: the SIGKILL" \

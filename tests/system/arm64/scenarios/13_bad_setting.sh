@@ -3,7 +3,7 @@
 # shellcheck shell=bash disable=SC2016 # sourced after guest/lib.sh; eval '...' expands when its check runs
 # shellcheck source=../guest/service.sh
 . "$RIG_SOURCE_DIR/tests/system/arm64/guest/service.sh"
-rig_check "the service is Ready" a64_ready
+rig_check "the service is up (active, running: READY=1 came)" a64_ready
 cp "$A64_SETTINGS" "$RIG_SCENARIO_DIR/good.toml"
 # A typo an owner might make: pairs_per_reading misspelt.
 sed -i 's/^pairs_per_reading = /pairs_per_readin = /' "$A64_SETTINGS"

@@ -16,7 +16,7 @@ rig_check "and the settings (a conffile)" grep -q "^device = \"$RIG_I2C_DEV\"" "
 rig_daemon_mark
 rig_trace_mark "daemon start"
 rig_check "installing again" a64_install
-rig_check "starts it with the kept settings: Ready within 90 s" rig_wait_until 90 a64_ready
+rig_check "starts it with the kept settings: Ready within 90 s" rig_wait_until 90 a64_status_ready
 after=
 a64_history after
 echo "  history after: $after"

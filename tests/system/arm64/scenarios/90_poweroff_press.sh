@@ -32,7 +32,7 @@ a64_on_shutdown() {
 trap a64_on_shutdown TERM
 
 a64_journal_follow
-rig_check "the service is Ready" a64_ready
+rig_check "the service is up (active, running: READY=1 came)" a64_ready
 rig_daemon_mark
 rig_trace_mark "power-off press"
 echo "A64_POWEROFF_PRESS $(cut -d' ' -f1 /proc/uptime)" >>"$RIG_OUT/results.txt"
