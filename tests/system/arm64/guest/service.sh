@@ -13,6 +13,7 @@ A64_VIVID_RULE=/etc/udev/rules.d/60-rangefinder-ci-vivid.rules
 RIG_DAEMON_DIR=$RIG_OUT/daemon
 RIG_DAEMON_LOG=$RIG_DAEMON_DIR/journal.log
 RIG_DAEMON_HISTORY=/var/lib/rangefinder/history.db
+# shellcheck disable=SC2034 # the scenarios run it
 RIG_CLI=/usr/bin/rangefinder
 mkdir -p "$RIG_DAEMON_DIR"
 

@@ -18,7 +18,10 @@ a64_poweroff_result() {
     sync
 }
 a64_on_shutdown() {
-    echo "  SIGTERM: systemd is stopping the guest program"
+    exec >>"$RIG_SCENARIO_DIR/output.log" 2>&1 # the runner's tee is stopped too
+    local up _
+    read -r up _ </proc/uptime
+    echo "  SIGTERM at uptime $up s (the press began at $pressed s): systemd is stopping the guest program"
     rig_check "the LCD showed 'Powering off' while the button was held" \
         rig_daemon_showed "power-off press" '^Powering off' '^Release button'
     rig_check "the daemon asked logind and was not refused" \
@@ -35,7 +38,8 @@ a64_journal_follow
 rig_check "the service is up (active, running: READY=1 came)" a64_ready
 rig_daemon_mark
 rig_trace_mark "power-off press"
-echo "A64_POWEROFF_PRESS $(cut -d' ' -f1 /proc/uptime)" >>"$RIG_OUT/results.txt"
+read -r pressed _ </proc/uptime
+echo "A64_POWEROFF_PRESS $pressed" >>"$RIG_OUT/results.txt"
 rig_press
 rig_sleep 6
 rig_release
