@@ -5,10 +5,12 @@
 # shellcheck shell=bash
 # shellcheck source=../host/artefacts.sh
 . "$(dirname "${BASH_SOURCE[0]}")/../host/artefacts.sh"
+# shellcheck source=../../packaging/lib.sh
+. "$(dirname "${BASH_SOURCE[0]}")/../../packaging/lib.sh" # the cache root, sources, binfmt
 
-A64_CACHE=${RANGEFINDER_CI_CACHE:-/var/cache/rangefinder-ci}
+A64_CACHE=$(pkg_cache_root)
 A64_HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-A64_SOURCES=${A64_SOURCES:-/etc/apt/sources.list.d/debian.sources} # Debian's mirror only
+A64_SOURCES=${A64_SOURCES:-$(pkg_sources)} # the host's Debian entries
 
 # a64_key TEXT-OR-FILE...: 16 hex digits of the sha256 of the function texts, files and words
 # given (a function name stands for its text).
@@ -194,7 +196,7 @@ a64_build_image() {
         echo "$dir/rootfs.img"
         return
     fi
-    if ! command -v mmdebstrap >/dev/null || ! arch-test arm64 >/dev/null; then
+    if ! command -v mmdebstrap >/dev/null || ! pkg_ensure_binfmt || ! arch-test arm64 >/dev/null; then
         echo "arm64: needs mmdebstrap, arch-test and qemu-user-static with binfmt" >&2
         return 1
     fi
