@@ -27,7 +27,7 @@ USAGE
 arch=${1:-}
 [[ $arch == amd64 || $arch == arm64 ]] || { usage >&2; exit 2; }
 shift
-out=$src/out check= labels=unit jobs=${JOBS:-2}
+out=$src/out check='' labels=unit jobs=${JOBS:-2}
 while [ $# -gt 0 ]; do
     case $1 in
     --out) out=${2:?--out needs a folder}; shift ;;

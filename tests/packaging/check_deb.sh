@@ -24,8 +24,8 @@ USAGE
 }
 
 check=${1:-} dir=${2:-} arch=${3:-}
-[ -n "$arch" ] && [ -d "$dir" ] || { usage >&2; exit 2; }
-deb=$(ls "$dir"/rangefinder_*_"$arch".deb 2>/dev/null | head -1)
+if [ -z "$arch" ] || [ ! -d "$dir" ]; then usage >&2; exit 2; fi
+deb=$(find "$dir" -maxdepth 1 -name "rangefinder_*_$arch.deb" -print -quit)
 [ -n "$deb" ] || { echo "check_deb: no rangefinder_*_$arch.deb in $dir" >&2; exit 1; }
 version=$(dpkg-deb -f "$deb" Version)
 
@@ -76,6 +76,7 @@ in_chroot() {
 
 # Both programs say the package's version (what `dpkg -l` shows is what --version shows).
 check_version() {
+    # shellcheck disable=SC2016 # $1 is the inner shell's argument
     local run=(bash -c 'for p in rangefinder rangefinderd; do "$1/usr/bin/$p" --version; done' _)
     local printed
     if [ "$arch" = amd64 ]; then

@@ -110,10 +110,10 @@ pkg_chroot() {
         pkg_build_depends "$src" >"$deps/debian/control"
         mmdebstrap --variant=buildd --architectures="amd64,$arch" \
             --include="ccache,crossbuild-essential-$arch" \
-            --customize-hook='mkdir -p "$1/tmp/deps"' \
+            --customize-hook="mkdir -p \"\$1/tmp/deps\"" \
             --customize-hook="copy-in $deps/debian /tmp/deps" \
             --customize-hook="chroot \"\$1\" apt-get build-dep -y --no-install-recommends -a $arch -Pcross /tmp/deps" \
-            --customize-hook='rm -rf "$1/tmp/deps"' \
+            --customize-hook="rm -rf \"\$1/tmp/deps\"" \
             bookworm "$dir.tmp" ${sources:+"$sources"} >&2
         rm -rf "$deps"
         touch "$dir.tmp/.complete"
@@ -196,7 +196,8 @@ pkg_build_cross() {
     trap "rm -rf '$scratch'" RETURN
     mkdir -p "$scratch"/{upper,work,merged} "$scratch/upper/build" "$scratch/upper/ccache"
     pkg_export_source "$src" "$scratch/upper/build/rangefinder" "$version"
-    local ccache_dir=$(pkg_cache_root)/ccache-$arch
+    local ccache_dir
+    ccache_dir=$(pkg_cache_root)/ccache-$arch
     mkdir -p "$ccache_dir"
     pkg_build_env "$options" "$labels" /ccache >"$scratch/upper/build/env.sh"
     pkg_in_overlay "$chroot" "$scratch" "$ccache_dir" ". /build/env.sh && cd /build/rangefinder &&
@@ -210,6 +211,7 @@ pkg_build_cross() {
 # every mount goes when the command ends, however it ends.
 pkg_in_overlay() {
     local chroot=$1 scratch=$2 ccache_dir=$3 command=$4
+    # shellcheck disable=SC2016 # the script expands its own positional parameters
     unshare --mount --propagation private -- bash -euc '
         chroot=$1 scratch=$2 ccache_dir=$3 command=$4
         m=$scratch/merged

@@ -10,9 +10,11 @@ check() { # check "what" command...
     shift
     if "$@" >/dev/null 2>&1; then echo "PASS $what"; else echo "FAIL $what"; failed=1; fi
 }
+# shellcheck disable=SC2317 # called through check
 apt_do() { DEBIAN_FRONTEND=noninteractive apt-get -y -q -o Dpkg::Use-Pty=0 "$@" >/tmp/apt.log 2>&1 ||
     { cat /tmp/apt.log; return 1; }; }
 state=/var/lib/rangefinder conf=/etc/rangefinder/rangefinder.toml
+# shellcheck disable=SC2317 # called through check
 status() { dpkg-query -W -f='${db:Status-Abbrev}' rangefinder 2>/dev/null | tr -d ' '; }
 
 check "install: apt-get install ./$(basename "$deb")" apt_do install "$deb"

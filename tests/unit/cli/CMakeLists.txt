@@ -3,7 +3,7 @@
 # the real binary against the contract.
 rangefinder_add_gtest(cli_test SOURCES cli_test.cpp history_command_test.cpp
     LIBS rangefinder_cli rangefinder_test_support rangefinder_test_images opencv_imgcodecs
-         nlohmann_json::nlohmann_json rangefinder_history)
+         nlohmann_json::nlohmann_json rangefinder_history rangefinder_version)
 
 add_test(NAME cli_binary_solve_contract
          COMMAND rangefinder solve --area 13466.3 --json)
