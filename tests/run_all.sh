@@ -1,13 +1,20 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # The test command (README, .ci/run): installs what is missing, builds, runs every ctest
-# label (lint, unit, data, system, bench), then the unit tests again under ASan and UBSan
-# and the threaded ones under TSan.
+# label (lint, unit, data, durability, cad, system, system_arm64, bench, package), then the
+# unit tests again under ASan and UBSan and the threaded ones under TSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${JOBS:-2}
 
 bash tests/tools/install_deps.sh --tests
+
+# The three builds compile through ccache, its cache outside the repository (keyed by the
+# compiler, its flags and the preprocessed source; paths relative to the checkout, so any clone
+# hits): a warm run recompiles only what changed.
+export CCACHE_DIR=${CCACHE_DIR:-/var/cache/rangefinder-ci/ccache-host} CCACHE_BASEDIR=$PWD \
+    CCACHE_NOHASHDIR=true CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-8G}
+export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRANGEFINDER_WERROR=ON
 cmake --build build -j"$jobs"
@@ -30,4 +37,5 @@ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRANGEFINDER_TSAN=ON
 cmake --build build-tsan -j"$jobs" --target rangefinder_threaded_tests
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1 \
     ctest --test-dir build-tsan --output-on-failure -j"$jobs" -L threads
+ccache --show-stats | grep -E 'Hits|Misses' || true
 echo "run_all: every test passed"
