@@ -7,5 +7,5 @@ add_library(rangefinder_config config.cpp schema.cpp profile.cpp toml_reader.cpp
 rangefinder_expose(rangefinder_config)
 target_link_libraries(rangefinder_config
     PUBLIC rangefinder_vision rangefinder_ranging rangefinder_appliance_settings tl::expected
-    PRIVATE tomlplusplus::tomlplusplus rangefinder_log)
+    PRIVATE tomlplusplus::tomlplusplus rangefinder_log rangefinder_core)
 install(FILES rangefinder.toml DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/rangefinder)

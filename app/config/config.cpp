@@ -13,6 +13,7 @@
 
 #include "app/config/schema.h"
 #include "app/config/toml_reader.h"
+#include "base/core/regular_file.h"
 #include "base/log/log.h"
 
 namespace rangefinder::config {
@@ -313,6 +314,13 @@ std::string formatNumber(double v) {
 }
 
 tl::expected<std::string, std::string> readText(const std::filesystem::path& path) {
+    if (auto why = core::notRegularFile(path))
+        return tl::unexpected(path.string() + ": " + *why);
+    std::error_code ec;
+    if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxTomlBytes)
+        return tl::unexpected(path.string() + ": " + std::to_string(size) +
+                              " bytes, more than a settings file or profile may have (" +
+                              std::to_string(kMaxTomlBytes >> 10) + " KiB)");
     std::ifstream in(path, std::ios::binary);
     if (!in)
         return tl::unexpected(path.string() + ": cannot open: " + std::strerror(errno));

@@ -12,6 +12,11 @@
 
 namespace rangefinder::config {
 
+// What no real settings file or profile needs, refused before toml++ sees the text: its size,
+// and a dotted key (or table header) of more parts than this (toml++ recurses per part).
+inline constexpr std::size_t kMaxTomlBytes = std::size_t{1} << 20;
+inline constexpr std::size_t kMaxKeyDepth = 64;
+
 // Reads values out of one TOML document named `source` (the file) and keeps the first
 // error, "SOURCE:LINE: KEY: what is wrong": the one to fix first. Included by app/config's
 // sources only (toml++ stays inside app/config).

@@ -7,4 +7,4 @@ pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 add_library(rangefinder_history history.cpp history_error.cpp timestamp.cpp sha256.cpp backlog.cpp
             sqlite_handle.cpp)
 rangefinder_expose(rangefinder_history)
-target_link_libraries(rangefinder_history PRIVATE SQLite::SQLite3 PkgConfig::NETTLE)
+target_link_libraries(rangefinder_history PRIVATE SQLite::SQLite3 PkgConfig::NETTLE rangefinder_core)

@@ -5,13 +5,16 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "app/config/config.h"
+#include "tests/unit/support/temp_dir.h"
 
 namespace rangefinder::config {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::StartsWith;
 
 std::string errorOf(const std::string& text) {
@@ -119,6 +122,57 @@ TEST(AMissingFile, IsNamed) {
     auto c = load("/nonexistent/rangefinder.toml");
     ASSERT_FALSE(c);
     EXPECT_THAT(c.error(), StartsWith("/nonexistent/rangefinder.toml: cannot open"));
+}
+
+std::string dotted(std::size_t parts) {
+    std::string key = "a";
+    for (std::size_t i = 1; i < parts; ++i)
+        key += ".a";
+    return key;
+}
+
+// Issue 14, defect 2: a key 40000 parts deep overflowed toml++'s stack (SIGSEGV, exit 139).
+TEST(ADeeplyDottedKey, IsRefusedWithItsLineBeforeParsing) {
+    EXPECT_EQ(
+        errorOf("# hostile\n[" + dotted(40000) + "]\n"),
+        "rf.toml:2: a key nested more than 64 parts deep (no rangefinder key has more than 3)");
+    EXPECT_THAT(errorOf("\n\n" + dotted(40000) + " = 1\n"), StartsWith("rf.toml:3: a key nested"));
+    EXPECT_THAT(errorOf("x = { " + dotted(40000) + " = 1 }\n"),
+                StartsWith("rf.toml:1: a key nested"));
+}
+
+TEST(ADeeplyDottedKey, IsNotConfusedWithDotsInStringsNumbersOrComments) {
+    const std::string dots(200, '.');
+    EXPECT_THAT(errorOf("[vision]\nsat_min = 3 # " + dots + "\n"), StartsWith("(no error)"));
+    EXPECT_THAT(errorOf("[log]\nlevels = \"" + dots + "\"\n"), HasSubstr("log.levels"));
+    EXPECT_THAT(errorOf("[log]\nlevels = \"\"\"\n" + dots + "\"\"\"\n"), HasSubstr("log.levels"));
+    EXPECT_THAT(errorOf(dotted(64) + " = 1\n"), Not(HasSubstr("nested")));
+}
+
+TEST(ASettingsText, LargerThanAMebibyteIsRefused) {
+    EXPECT_EQ(errorOf(std::string((1 << 20) + 1, '#')),
+              "rf.toml:1: 1048577 bytes, more than a settings file or profile may have (1024 KiB)");
+}
+
+// Issue 14, defect 6: a folder as the settings file was read as empty settings.
+TEST(ASettingsPath, ThatIsADirectoryIsRefused) {
+    const test::TempDir dir;
+    auto c = load(dir.path());
+    ASSERT_FALSE(c);
+    EXPECT_EQ(c.error(), dir.path().string() + ": is a directory");
+}
+
+// Issue 14, defect 5: a FIFO blocked the open for ever, /dev/zero read without end.
+TEST(ASettingsPath, ThatIsAFifoOrADeviceIsRefusedWithoutOpeningIt) {
+    const test::TempDir dir;
+    const auto fifo = dir / "rf.toml";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    auto c = load(fifo);
+    ASSERT_FALSE(c);
+    EXPECT_EQ(c.error(), fifo.string() + ": is a FIFO, not a regular file");
+    auto z = load("/dev/zero");
+    ASSERT_FALSE(z);
+    EXPECT_EQ(z.error(), "/dev/zero: is a device, not a regular file");
 }
 
 TEST(TheExample, ParsesToTheDefaults) {
