@@ -28,6 +28,8 @@ tl::expected<MeasuredDataset, std::string> measureDataset(const std::filesystem:
     auto dataset = drivers::readManifest(dir);
     if (!dataset)
         return tl::unexpected(dataset.error());
+    if (dataset->rows.empty())
+        return tl::unexpected(dataset->manifest.string() + ": no pairs to measure (a header only)");
     MeasuredDataset measured{std::move(*dataset), {}, {}};
     measured.rows.reserve(measured.dataset.rows.size());
     ranging::PairMeter meter(model, settings);

@@ -15,6 +15,7 @@
 
 #include "app/history/sha256.h"
 #include "app/history/timestamp.h"
+#include "base/core/regular_file.h"
 
 namespace rangefinder::history {
 namespace {
@@ -160,6 +161,8 @@ HistoryEntry entryOfRow(sqlite3_stmt* s) {
 tl::expected<void, HistoryError> checkHeader(const std::filesystem::path& path) {
     static constexpr char kMagic[16] = {'S', 'Q', 'L', 'i', 't', 'e', ' ', 'f',
                                         'o', 'r', 'm', 'a', 't', ' ', '3', '\0'};
+    if (auto why = core::notRegularFile(path)) // not Corrupt: it is not moved aside
+        return tl::unexpected(makeError(HistoryError::Kind::Other, path, *why, 0));
     std::ifstream in(path, std::ios::binary);
     if (!in)
         return {}; // missing or unreadable: SQLite's open says which

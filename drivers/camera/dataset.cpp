@@ -14,6 +14,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "base/core/regular_file.h"
 #include "drivers/camera/image_file.h"
 
 namespace rangefinder::drivers {
@@ -45,6 +46,19 @@ std::string trim(const std::string& s) {
         return {};
     auto e = s.find_last_not_of(" \t\r");
     return s.substr(b, e - b + 1);
+}
+
+// What is wrong with a header line: old Mac line ends (CR only: the whole file reads as one
+// line), or a column named twice (the second would never be checked).
+std::optional<std::string> headerError(const std::string& line,
+                                       const std::vector<std::string>& columns) {
+    if (const auto cr = line.find('\r'); cr != std::string::npos && cr + 1 < line.size())
+        return "lines end in CR only (old Mac line ends); save it with LF or CRLF line ends";
+    for (std::size_t i = 0; i < columns.size(); ++i)
+        if (std::find(columns.begin() + static_cast<std::ptrdiff_t>(i) + 1, columns.end(),
+                      columns[i]) != columns.end())
+            return "column '" + columns[i] + "' appears twice in the header";
+    return std::nullopt;
 }
 
 } // namespace
@@ -84,6 +98,8 @@ tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec))
         return tl::unexpected(quote(dir) + ": not a dataset folder (no such directory)");
+    if (auto why = core::notRegularFile(ds.manifest))
+        return tl::unexpected(where + ": " + *why);
     std::ifstream in(ds.manifest);
     if (!in)
         return tl::unexpected(where + ": cannot open: " + std::strerror(errno));
@@ -103,6 +119,8 @@ tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir
         return fail("unterminated quote in header");
     for (auto& h : *header)
         h = trim(h);
+    if (auto why = headerError(line, *header))
+        return fail(*why);
     ds.columns = *header;
     auto column = [&](const std::string& name) -> int {
         auto it = std::find(ds.columns.begin(), ds.columns.end(), name);
@@ -132,6 +150,8 @@ tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir
             return fail("empty 'left' path");
         if (row.right.empty())
             return fail("empty 'right' path");
+        if ((row.left + row.right).find('\0') != std::string::npos)
+            return fail("a NUL byte in a path");
         if (actualCol >= 0) {
             const std::string cell = trim((*fields)[actualCol]);
             if (!cell.empty()) {
@@ -140,6 +160,10 @@ tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir
                     return fail("actual_cm '" + cell + "' is not a number");
                 if (!std::isfinite(*value) || *value <= 0)
                     return fail("actual_cm '" + cell + "' must be a positive distance");
+                if (*value < kMinActualCm || *value > kMaxActualCm)
+                    return fail("actual_cm '" + cell + "' is outside " +
+                                std::to_string(int(kMinActualCm)) + "-" +
+                                std::to_string(int(kMaxActualCm)) + " cm");
                 row.actualCm = *value;
             }
         }

@@ -31,10 +31,16 @@ struct Dataset {
     std::filesystem::path rightPath(const DatasetRow& row) const { return dir / row.right; }
 };
 
+// The physical range of a manifest's actual_cm: 1 cm to 100 m.
+inline constexpr double kMinActualCm = 1, kMaxActualCm = 10000;
+
 // Reads and checks the whole manifest: header with `left` and `right` (and optionally
-// `actual_cm`; more columns allowed), every row with as many fields as the header,
-// non-empty paths, a finite positive actual_cm or an empty cell. Fields may be quoted as in
-// RFC 4180. An error names the manifest and the line: "DIR/manifest.csv:7: ...".
+// `actual_cm`; more columns allowed, none twice), LF or CRLF line ends (not CR only), every
+// row with as many fields as the header, non-empty paths without a NUL byte, an actual_cm in
+// [kMinActualCm, kMaxActualCm] or an empty cell. Fields may be quoted as in RFC 4180. A
+// manifest that is a FIFO or device is refused unopened. An error names the manifest and the
+// line: "DIR/manifest.csv:7: ...". A header without rows is a dataset of no pairs (a
+// recording just begun); measuring one is refused by its callers.
 tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir);
 
 // Adds frame pairs to a dataset folder: PNGs (writePng, image_file.h) named left_000001.png /

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "app/history/history.h"
@@ -465,6 +466,22 @@ TEST_F(AHistory, SaysAMissingFileOrFolderIsMissing) {
 }
 
 // ---- where it lives --------------------------------------------------------------------
+
+// Issue 14, defect 5: a FIFO as the database blocked the open; /dev/zero read as "damaged"
+// would have been moved aside. Neither is opened nor moved.
+TEST(AHistoryPath, ThatIsAFifoOrADeviceIsRefusedAndLeftWhereItIs) {
+    const rangefinder::test::TempDir dir;
+    const auto fifo = dir / "history.db";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const auto recovered = openRecovering(fifo, k10am, true);
+    ASSERT_FALSE(recovered);
+    EXPECT_EQ(recovered.error().kind, HistoryError::Kind::Other);
+    EXPECT_THAT(recovered.error().message, HasSubstr("is a FIFO, not a regular file"));
+    EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+    const auto zero = History::open("/dev/zero");
+    ASSERT_FALSE(zero);
+    EXPECT_THAT(zero.error().message, HasSubstr("is a device, not a regular file"));
+}
 
 TEST(TheDefaultHistoryPath, FollowsSystemdsStateDirectory) {
     ::setenv("STATE_DIRECTORY", "/var/lib/rangefinder:/var/lib/other", 1);

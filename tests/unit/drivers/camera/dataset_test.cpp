@@ -2,6 +2,7 @@
 // Tests of the dataset format: CSV fields and the manifest's checks.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "drivers/camera/dataset.h"
 #include "tests/unit/support/temp_dir.h"
@@ -79,6 +80,47 @@ TEST(AMissingDatasetFolder, IsNamed) {
     auto ds = readManifest("/nonexistent/dataset");
     ASSERT_FALSE(ds);
     EXPECT_THAT(ds.error(), HasSubstr("/nonexistent/dataset"));
+}
+
+// Issue 14, defect 5: a FIFO as the manifest blocked the open for ever.
+TEST(AManifest, ThatIsAFifoIsRefusedWithoutOpeningIt) {
+    const test::TempDir dir;
+    ASSERT_EQ(::mkfifo((dir / "manifest.csv").c_str(), 0600), 0);
+    auto ds = readManifest(dir.path());
+    ASSERT_FALSE(ds);
+    EXPECT_THAT(ds.error(), HasSubstr("manifest.csv\": is a FIFO, not a regular file"));
+}
+
+std::string manifestError(const std::string& text) {
+    test::TempDir dir;
+    dir.write("manifest.csv", text);
+    auto ds = readManifest(dir.path());
+    return ds ? std::string("(no error)") : ds.error().substr(ds.error().find("manifest.csv"));
+}
+
+// Issue 14, defect 8: each of these was accepted without a word.
+TEST(AManifest, RefusesAColumnNamedTwice) {
+    EXPECT_EQ(manifestError("left,right,actual_cm,actual_cm\nl.png,r.png,25,x\n"),
+              "manifest.csv:1: column 'actual_cm' appears twice in the header");
+}
+
+TEST(AManifest, RefusesCrOnlyLineEndsButTakesCrlf) {
+    EXPECT_THAT(manifestError("left,right\rl.png,r.png\r"),
+                HasSubstr("manifest.csv:1: lines end in CR only"));
+    EXPECT_EQ(manifestError("left,right\r\nl.png,r.png\r\n"), "(no error)");
+}
+
+TEST(AManifest, BoundsActualCmToAPhysicalRange) {
+    EXPECT_EQ(manifestError("left,right,actual_cm\nl.png,r.png,1e-320\n"),
+              "manifest.csv:2: actual_cm '1e-320' is outside 1-10000 cm");
+    EXPECT_EQ(manifestError("left,right,actual_cm\nl.png,r.png,1e9\n"),
+              "manifest.csv:2: actual_cm '1e9' is outside 1-10000 cm");
+    EXPECT_EQ(manifestError("left,right,actual_cm\nl.png,r.png,25\n"), "(no error)");
+}
+
+TEST(AManifest, RefusesANulByteInAPath) {
+    EXPECT_EQ(manifestError(std::string("left,right\nl.png\0.txt,r.png\n", 28)),
+              "manifest.csv:2: a NUL byte in a path");
 }
 
 } // namespace
