@@ -188,7 +188,8 @@ int calibrate(const CalibrateOptions& opt, Streams io) {
     const std::string plot = opt.plot.empty()
                                  ? std::filesystem::path(opt.out).replace_extension(".png").string()
                                  : opt.plot;
-    if (auto failure = gnuplot::draw(opt.gnuplot, plotScript(plot, *fitted, samples), plot)) {
+    const auto script = [&](const std::string& png) { return plotScript(png, *fitted, samples); };
+    if (auto failure = gnuplot::draw(opt.gnuplot, script, plot)) {
         io.err << "rangefinder calibrate: the profile is written, the plot is not: " << *failure
                << "\n";
         return kBadInput;

@@ -5,6 +5,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/commands.h"
 #include "app/config/config.h"
+#include "app/config/profile.h"
 
 namespace rangefinder::cli {
 namespace {
@@ -22,6 +23,10 @@ int runConfig(const ConfigOptions& opt, Streams io) {
     auto c = config::load(opt.check);
     if (!c) {
         io.err << "rangefinder config: " << c.error() << "\n";
+        return kBadConfig;
+    }
+    if (auto model = config::makeModel(*c); !model) { // the profile it names, read and checked
+        io.err << "rangefinder config: " << model.error() << "\n";
         return kBadConfig;
     }
     io.out << opt.check << ": ok\n";

@@ -12,31 +12,46 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "base/core/regular_file.h"
 
 extern char** environ;
 
 namespace rangefinder::cli::gnuplot {
 namespace {
 
-// A temporary file that is removed again; path() is empty when it could not be made.
+// A temporary file `stem` + six random characters + `suffix`, removed again unless kept;
+// path() is empty when it could not be made.
 class TempFile {
 public:
-    explicit TempFile(const std::string& suffix) {
-        std::string name =
-            (std::filesystem::temp_directory_path() / ("rangefinder-plot-XXXXXX" + suffix))
-                .string();
+    TempFile(const std::string& stem, const std::string& suffix, mode_t mode = 0600) {
+        std::string name = stem + "XXXXXX" + suffix;
         const int fd = mkstemps(name.data(), static_cast<int>(suffix.size()));
         if (fd >= 0) {
+            ::fchmod(fd, mode);
             ::close(fd);
             path_ = name;
         }
+    }
+    static TempFile inTmp(const std::string& suffix) {
+        return TempFile((std::filesystem::temp_directory_path() / "rangefinder-plot-").string(),
+                        suffix);
+    }
+    // Renames the file to `target`; it is then not removed.
+    bool renameTo(const std::string& target) {
+        if (::rename(path_.c_str(), target.c_str()) != 0)
+            return false;
+        path_.clear();
+        return true;
     }
     ~TempFile() {
         if (!path_.empty())
             std::remove(path_.c_str());
     }
+    TempFile(TempFile&& other) noexcept : path_(std::move(other.path_)) { other.path_.clear(); }
     TempFile(const TempFile&) = delete;
     TempFile& operator=(const TempFile&) = delete;
     const std::string& path() const { return path_; }
@@ -87,36 +102,53 @@ std::string pngTerminal(const std::string& output, int width, int height) {
            quoted(output) + "\n";
 }
 
-std::optional<std::string> draw(const std::string& program, const std::string& script,
+std::optional<std::string> targetError(const std::string& output) {
+    if (auto why = core::notRegularFile(output))
+        return "cannot write " + output + ": it " + *why;
+    std::filesystem::path dir = std::filesystem::path(output).parent_path();
+    if (dir.empty())
+        dir = ".";
+    if (::access(dir.c_str(), W_OK) != 0)
+        return "cannot write " + output + ": " + std::strerror(errno);
+    return std::nullopt;
+}
+
+std::optional<std::string> draw(const std::string& program, const Script& script,
                                 const std::string& output) {
-    auto fail = [&](const std::string& why) {
-        std::remove(output.c_str());
+    if (auto why = targetError(output))
         return why;
-    };
-    TempFile file(".gp"), log(".log");
+    TempFile file = TempFile::inTmp(".gp"), log = TempFile::inTmp(".log");
+    TempFile png(output + ".", ".tmp",
+                 0644); // beside the target: the rename stays in one file system
     if (file.path().empty() || log.path().empty())
-        return fail("cannot create a temporary file in " +
-                    std::filesystem::temp_directory_path().string() + ": " + std::strerror(errno));
+        return std::string("cannot create a temporary file in " +
+                           std::filesystem::temp_directory_path().string() + ": " +
+                           std::strerror(errno));
+    if (png.path().empty())
+        return std::string("cannot write " + output + ": " + std::strerror(errno));
     {
         std::ofstream out(file.path());
-        out << script;
+        out << script(png.path());
         if (!out)
-            return fail("cannot write " + file.path());
+            return std::string("cannot write " + file.path());
     }
     const int rc = run(program, file.path(), log.path());
     if (rc < 0)
-        return fail("cannot run " + program + ": " + std::strerror(-rc) +
-                    (rc == -ENOENT ? " (install gnuplot-nox: apt-get install gnuplot-nox)" : ""));
+        return std::string(
+            "cannot run " + program + ": " + std::strerror(-rc) +
+            (rc == -ENOENT ? " (install gnuplot-nox: apt-get install gnuplot-nox)" : ""));
     if (rc != 0) {
         std::string why = readAll(log.path());
         while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
             why.pop_back();
-        return fail(program + " failed (exit " + std::to_string(rc) + ") drawing " + output +
-                    (why.empty() ? "" : ": ") + why);
+        return std::string(program + " failed (exit " + std::to_string(rc) + ") drawing " + output +
+                           (why.empty() ? "" : ": ") + why);
     }
     std::error_code ec;
-    if (std::filesystem::file_size(output, ec) == 0 || ec)
-        return fail(program + " wrote nothing to " + output);
+    if (std::filesystem::file_size(png.path(), ec) == 0 || ec)
+        return std::string(program + " wrote nothing to " + output);
+    if (!png.renameTo(output))
+        return std::string("cannot write " + output + ": " + std::strerror(errno));
     return std::nullopt;
 }
 

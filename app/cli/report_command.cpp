@@ -1,11 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // `rangefinder report --dataset DIR --plot FILE.png`: a dataset's accuracy as a gnuplot figure.
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -26,7 +23,7 @@ struct ReportOptions {
 };
 
 // The generated script: the measurements as inline data blocks, then the two panels.
-std::string plotScript(const ReportOptions& opt, const std::string& title,
+std::string plotScript(const ReportOptions& opt, const std::string& png, const std::string& title,
                        std::span<const Row> rows, std::span<const TableRow> table,
                        const ranging::AreaCubicModel& model) {
     std::ostringstream s;
@@ -40,7 +37,7 @@ std::string plotScript(const ReportOptions& opt, const std::string& title,
     lo = std::floor(lo - 2);
     hi = std::ceil(hi + 2);
 
-    s << gnuplot::pngTerminal(opt.plot, opt.width, opt.height);
+    s << gnuplot::pngTerminal(png, opt.width, opt.height);
     // Each pair: actual, left area, right area, mean area, distance, error %.
     s << "$pairs << EOD\n";
     for (const Row& r : rows)
@@ -94,15 +91,13 @@ std::string plotScript(const ReportOptions& opt, const std::string& title,
 
 int report(const ReportOptions& opt, Streams io) {
     // Fail on an unwritable output first, with the reason, not later in gnuplot's words.
-    if (!std::ofstream(opt.plot, std::ios::binary | std::ios::trunc)) {
-        io.err << "rangefinder report: cannot write " << opt.plot << ": " << std::strerror(errno)
-               << "\n";
+    if (auto why = gnuplot::targetError(opt.plot)) {
+        io.err << "rangefinder report: " << *why << "\n";
         return kBadInput;
     }
     auto settings = loadConfigOption(opt.config);
     if (!settings) {
         io.err << "rangefinder report: " << settings.error() << "\n";
-        std::remove(opt.plot.c_str());
         return kBadConfig;
     }
     const ranging::AreaCubicModel model(ranging::Cubic{settings->ranging.cubic},
@@ -110,7 +105,6 @@ int report(const ReportOptions& opt, Streams io) {
     auto measured = measureDataset(opt.dataset, model, settings->vision);
     if (!measured) {
         io.err << "rangefinder report: " << measured.error() << "\n";
-        std::remove(opt.plot.c_str());
         return kBadInput;
     }
     const std::vector<TableRow> table = tableRows(measured->rows, model);
@@ -118,7 +112,6 @@ int report(const ReportOptions& opt, Streams io) {
     if (error.rows == 0) {
         io.err << "rangefinder report: " << measured->dataset.manifest.string()
                << ": no pair with both an actual_cm and a measured distance: nothing to plot\n";
-        std::remove(opt.plot.c_str());
         return kBadInput;
     }
     std::string title = opt.title;
@@ -131,8 +124,10 @@ int report(const ReportOptions& opt, Streams io) {
                       error.maxPct, error.meanPct, error.rows);
         title += worst;
     }
-    if (auto failure = gnuplot::draw(
-            opt.gnuplot, plotScript(opt, title, measured->rows, table, model), opt.plot)) {
+    const auto script = [&](const std::string& png) {
+        return plotScript(opt, png, title, measured->rows, table, model);
+    };
+    if (auto failure = gnuplot::draw(opt.gnuplot, script, opt.plot)) {
         io.err << "rangefinder report: " << *failure << "\n";
         return kBadInput;
     }

@@ -15,6 +15,7 @@
 #include "app/config/toml_reader.h"
 #include "app/ranging/area_cubic_model.h"
 #include "app/ranging/fused_model.h"
+#include "base/core/regular_file.h"
 
 namespace rangefinder::config {
 namespace {
@@ -254,6 +255,8 @@ template <typename Part>
 tl::expected<Profile, std::string> update(const std::filesystem::path& path, const Part& part) {
     Profile profile;
     std::error_code ec;
+    if (auto why = core::notRegularFile(path))
+        return tl::unexpected("cannot write " + path.string() + ": it " + *why);
     if (std::filesystem::exists(path, ec)) {
         auto existing = readProfile(path);
         if (!existing)
@@ -386,11 +389,22 @@ tl::expected<Profile, std::string> updateProfile(const std::filesystem::path& pa
     return update(path, part);
 }
 
+namespace {
+
+// "FILE:LINE: ranging.profile: ", the line found in the settings' own text.
+std::string profileWhere(const Config& config) {
+    std::string where = config.source.empty() ? std::string("settings") : config.source.string();
+    if (const auto doc = TomlReader(where).parse(config.text))
+        if (const toml::node* node = (*doc)["ranging"]["profile"].node())
+            where += ":" + std::to_string(node->source().begin.line);
+    return where + ": ranging.profile: ";
+}
+
+} // namespace
+
 tl::expected<std::unique_ptr<ranging::DistanceModel>, std::string> makeModel(const Config& config) {
     const RangingSettings& r = config.ranging;
-    const std::string where =
-        (config.source.empty() ? std::string("settings") : config.source.string()) +
-        ": ranging.profile: ";
+    const std::string where = profileWhere(config);
     if (r.profile.empty()) {
         if (r.methods != ranging::Methods::All)
             return tl::unexpected(where + "ranging.methods other than \"all\" needs a profile");

@@ -166,5 +166,31 @@ TEST_F(TheAccuracyReport, RefusesBadSettingsWithTheConfigExitCode) {
     EXPECT_FALSE(fs::exists(dir_.path() / "p.png"));
 }
 
+// Issue 14, defect 1: report truncated the plot first and removed it on any failure.
+TEST_F(TheAccuracyReport, LeavesAnExistingFileAloneWhenItFails) {
+    const fs::path plot = dir_.write("mine.png", "a picture the user had");
+    const fs::path config = dir_.write("bad.toml", "vision = [unclosed\n");
+    EXPECT_EQ(runCli({"report", "--dataset", dataDir("sample").string(), "--plot", plot.string(),
+                      "--config", config.string()})
+                  .code,
+              78);
+    EXPECT_EQ(runCli({"report", "--dataset", dataDir("sample").string(), "--plot", plot.string(),
+                      "--gnuplot", "false"})
+                  .code,
+              2);
+    std::ifstream in(plot);
+    std::string kept;
+    std::getline(in, kept);
+    EXPECT_EQ(kept, "a picture the user had");
+}
+
+TEST_F(TheAccuracyReport, RefusesAPlotTargetThatIsNotARegularFile) {
+    const cli::Outcome r =
+        runCli({"report", "--dataset", dataDir("sample").string(), "--plot", dir_.path().string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("it is a directory"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_directory(dir_.path()));
+}
+
 } // namespace
 } // namespace rangefinder::datatest

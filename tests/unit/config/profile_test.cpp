@@ -119,6 +119,17 @@ TEST(TheSettingsModel, IsAnErrorNamingAMissingProfile) {
     EXPECT_NE(model.error().find("none.toml"), std::string::npos) << model.error();
 }
 
+// Issue 14, defect 7: the message of a missing profile carries the settings line.
+TEST(TheSettingsModel, NamesTheSettingsLineOfAMissingProfile) {
+    const test::TempDir dir;
+    const auto path = dir.write("s.toml", "# settings\n[ranging]\nprofile = 'none.toml'\n");
+    const auto settings = load(path);
+    ASSERT_TRUE(settings) << settings.error();
+    const auto model = makeModel(*settings);
+    ASSERT_FALSE(model);
+    EXPECT_EQ(model.error().rfind(path.string() + ":3: ranging.profile: ", 0), 0u) << model.error();
+}
+
 TEST(TheSettingsModel, IsTheThesisCubicWithoutAProfile) {
     const auto model = makeModel(Config{});
     ASSERT_TRUE(model) << model.error();
