@@ -137,6 +137,8 @@ int Daemon::run() {
     service_.stopping();
     log::get(log::Category::Appliance)->info("rangefinderd stopping");
     worker_->stop();
+    if (const std::size_t lost = store_.lastSave(); lost > 0)
+        logLostReadings(lost, stderrIsJournal());
     return code;
 }
 

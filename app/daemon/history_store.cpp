@@ -59,11 +59,12 @@ history::HistoryRecord toRecord(const appliance::Completed& done, std::int64_t u
     return rec;
 }
 
-tl::expected<void, std::string> HistoryStore::open(const std::filesystem::path& path) {
+tl::expected<void, std::string> HistoryStore::open(const std::filesystem::path& path,
+                                                   const history::HistoryOptions& options) {
     auto logger = log::get(log::Category::History);
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
-    auto opened = history::openRecovering(path, history::nowUnixMs(), true);
+    auto opened = history::openRecovering(path, history::nowUnixMs(), true, options);
     if (!opened) {
         unavailable_ = opened.error().message;
         logger->error("{}; readings will not be saved", unavailable_);
@@ -98,6 +99,11 @@ void HistoryStore::retry() {
         return;
     if (auto saved = backlog_.flush(*history_); saved && *saved > 0)
         log::get(log::Category::History)->info("saved {} waiting reading(s)", *saved);
+}
+
+std::size_t HistoryStore::lastSave() {
+    retry();
+    return backlog_.waiting();
 }
 
 } // namespace rangefinder::daemon

@@ -24,13 +24,16 @@ public:
 
     // Opens (or creates) the database; a damaged one is moved aside and a fresh one started.
     // Without a usable database the daemon still measures; save() then says why not.
-    [[nodiscard]] tl::expected<void, std::string> open(const std::filesystem::path& path);
+    [[nodiscard]] tl::expected<void, std::string> open(const std::filesystem::path& path,
+                                                       const history::HistoryOptions& options = {});
 
     tl::expected<std::int64_t, appliance::SaveError> save(const appliance::Completed& r) override;
 
     // Retries the readings waiting after a failure (disk full); call it from a timer.
     void retry();
     std::size_t waiting() const { return backlog_.waiting(); }
+    // At shutdown: one last save of the waiting readings; how many are still waiting (lost).
+    std::size_t lastSave();
 
 private:
     std::string config_;

@@ -107,17 +107,35 @@ std::vector<std::string> journalFields(const appliance::Completed& done,
             format("RANGEFINDER_HISTORY_ID=%lld", id)};
 }
 
-void logReading(const appliance::Completed& done, const appliance::Saved& saved, bool journal) {
-    if (!journal) {
-        log::get(log::Category::Appliance)->info("{}", readingMessage(done, saved));
-        return;
-    }
-    const std::vector<std::string> fields = journalFields(done, saved);
+namespace {
+
+void sendToJournal(const std::vector<std::string>& fields) {
     std::vector<iovec> iov;
     iov.reserve(fields.size());
     for (const std::string& f : fields)
         iov.push_back({const_cast<char*>(f.data()), f.size()});
     sd_journal_sendv(iov.data(), static_cast<int>(iov.size()));
+}
+
+} // namespace
+
+void logReading(const appliance::Completed& done, const appliance::Saved& saved, bool journal) {
+    if (!journal) {
+        log::get(log::Category::Appliance)->info("{}", readingMessage(done, saved));
+        return;
+    }
+    sendToJournal(journalFields(done, saved));
+}
+
+void logLostReadings(std::size_t lost, bool journal) {
+    const std::string message =
+        format("%zu reading(s) waiting for the history could not be saved and are lost", lost);
+    if (!journal) {
+        log::get(log::Category::History)->error("{}", message);
+        return;
+    }
+    sendToJournal({"MESSAGE=" + message, "PRIORITY=3", "RANGEFINDER_EVENT=readings_lost",
+                   format("RANGEFINDER_LOST=%zu", lost)});
 }
 
 void LogindPower::powerOff() {

@@ -46,6 +46,10 @@ std::string readingMessage(const appliance::Completed& reading, const appliance:
 // One entry per reading: to the journal with its fields, or as the message on stderr.
 void logReading(const appliance::Completed& reading, const appliance::Saved& saved, bool journal);
 
+// At shutdown, readings that waited for the history (a full disk) and are lost: an error on
+// stderr, or a journal entry with RANGEFINDER_EVENT=readings_lost, RANGEFINDER_LOST=N.
+void logLostReadings(std::size_t lost, bool journal);
+
 // Asks logind to power off (org.freedesktop.login1.Manager.PowerOff, non-interactive);
 // the polkit rule in systemd/ lets the service's user do that and nothing more.
 class LogindPower final : public appliance::Power {

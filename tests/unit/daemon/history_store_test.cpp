@@ -98,5 +98,25 @@ TEST(TheHistoryStore, WithoutADatabaseSaysWhyEachReadingIsNotSaved) {
     EXPECT_FALSE(saved.error().message.empty());
 }
 
+// Issue 14, defect 9: readings waiting for a full disk were dropped at SIGTERM without a word;
+// the daemon now tries a last save and logs how many are lost.
+TEST(TheHistoryStore, AtShutdownTriesALastSaveAndCountsWhatIsLost) {
+    test::TempDir dir;
+    HistoryStore store("cfg");
+    history::HistoryOptions small;
+    small.maxBytes = 48 * 1024; // fills up like a full disk
+    ASSERT_TRUE(store.open(dir / "history.db", small));
+    for (int i = 0; i < 100000 && store.save(reading()); ++i) {
+    }
+    ASSERT_EQ(store.waiting(), 1u);
+    EXPECT_FALSE(store.save(reading()));
+    EXPECT_EQ(store.waiting(), 2u);
+    EXPECT_EQ(store.lastSave(), 2u);
+
+    HistoryStore roomy("cfg");
+    ASSERT_TRUE(roomy.open(dir / "other.db"));
+    EXPECT_EQ(roomy.lastSave(), 0u);
+}
+
 } // namespace
 } // namespace rangefinder::daemon
