@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <numbers>
 #include <vector>
@@ -146,9 +147,16 @@ void addCalibrateStereoCommand(CLI::App& app, Action& action) {
         ->required();
     cmd->add_option("--board", opt->board, "Inner corners of the chessboard, COLSxROWS (9x6)")
         ->required();
-    cmd->add_option("--square-mm", opt->squareMm, "Side of a square, mm")
+    cmd->add_option("--square-mm", opt->squareMm, "Side of a square, mm (1 to 1000)")
         ->required()
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Validator(
+            [](const std::string& text) {
+                const double mm = std::strtod(text.c_str(), nullptr);
+                return std::isfinite(mm) && mm >= 1 && mm <= 1000
+                           ? std::string()
+                           : "--square-mm " + text + " is not a square side of 1 to 1000 mm";
+            },
+            "MM"));
     cmd->add_option("--out", opt->out,
                     "Profile to write (TOML); an existing profile keeps its [area] tables")
         ->required();

@@ -23,6 +23,8 @@ std::optional<double> AreaCubicModel::distanceForArea(double area) const {
     std::optional<double> best;
     double bestGap = 0;
     for (const double x : roots) {
+        if (!(x > 0))
+            continue; // a root at or behind the camera is no distance
         const double gap =
             span_.contains(x) ? 0 : std::min(std::abs(x - span_.minCm), std::abs(x - span_.maxCm));
         if (!best || gap < bestGap) {

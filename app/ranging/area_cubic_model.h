@@ -34,7 +34,7 @@ public:
 
     // The root of cubic(x) == area; when the cubic has several real roots (a fitted one
     // may), the one inside the span, else the one nearest to it. nullopt for an area that
-    // is not finite and positive.
+    // is not finite and positive, or without a positive root.
     std::optional<double> distanceForArea(double area) const;
 
     const Cubic& cubic() const { return cubic_; }

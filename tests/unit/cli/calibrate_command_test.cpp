@@ -2,11 +2,14 @@
 // Tests of `rangefinder calibrate` and `calibrate-stereo` on synthetic frames: the profile they
 // write, `measure --profile` with it, and the sets they refuse with the reason.
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <sys/stat.h>
 
 #include "app/config/profile.h"
 #include "tests/unit/cli/run_cli.h"
@@ -101,6 +104,51 @@ TEST(Calibrate, NamesTheLineOfAPairWithoutADistance) {
     EXPECT_THAT(r.err, HasSubstr("manifest.csv:3: no actual_cm"));
 }
 
+std::string contentsOf(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Issue 14, defect 1: a failed plot deleted the path it was given (as root, /dev/null).
+TEST(Calibrate, LeavesAnExistingFileAloneWhenThePlotFails) {
+    const test::TempDir data, out;
+    const std::string dataset = discDataset(data, {26, 30, 34, 38});
+    const auto plot = out.write("mine.png", "a picture the user had");
+    const Outcome r =
+        rangefinder({"calibrate", "--dataset", dataset, "--out", (out / "p.toml").string(),
+                     "--plot", plot.string(), "--gnuplot", "false"});
+    EXPECT_EQ(r.code, kBadInput);
+    EXPECT_THAT(r.err, HasSubstr("the plot is not"));
+    EXPECT_EQ(contentsOf(plot), "a picture the user had");
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(out.path()), {}), 2)
+        << "no temporary file is left beside it";
+}
+
+TEST(Calibrate, RefusesAPlotTargetThatIsNotARegularFile) {
+    const test::TempDir data, out;
+    const std::string dataset = discDataset(data, {26, 30, 34, 38});
+    const auto fifo = out / "plot.fifo";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const Outcome r = rangefinder({"calibrate", "--dataset", dataset, "--out",
+                                   (out / "p.toml").string(), "--plot", fifo.string()});
+    EXPECT_EQ(r.code, kBadInput);
+    EXPECT_THAT(r.err, HasSubstr("plot.fifo: it is a FIFO, not a regular file"));
+    EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+}
+
+// Issue 14, defect 5: a FIFO as --out blocked reading it as a profile to update.
+TEST(Calibrate, RefusesAProfileTargetThatIsNotARegularFile) {
+    const test::TempDir data, out;
+    const std::string dataset = discDataset(data, {26, 30, 34, 38});
+    const auto fifo = out / "p.toml";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const Outcome r =
+        rangefinder({"calibrate", "--dataset", dataset, "--out", fifo.string(), "--no-plot"});
+    EXPECT_EQ(r.code, kBadInput);
+    EXPECT_THAT(r.err, HasSubstr("p.toml: it is a FIFO, not a regular file"));
+    EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+}
+
 TEST(CalibrateStereo, RefusesFramesWithoutAChessboard) {
     const test::TempDir data, out;
     discDataset(data, {30, 34, 38, 42});
@@ -109,6 +157,19 @@ TEST(CalibrateStereo, RefusesFramesWithoutAChessboard) {
     EXPECT_EQ(r.code, kBadInput);
     EXPECT_THAT(r.out, HasSubstr("found in both frames of 0 of 4 pairs"));
     EXPECT_THAT(r.err, HasSubstr("calibrating needs 8 or more"));
+}
+
+// Issue 14 (smaller): nan passed the option check; 1e-300 gave OpenCV's assertion text.
+TEST(CalibrateStereo, RefusesASquareSizeThatIsNoSize) {
+    const test::TempDir data, out;
+    discDataset(data, {30, 34, 38, 42});
+    for (const char* mm : {"nan", "1e-300", "inf", "0"}) {
+        const Outcome r =
+            rangefinder({"calibrate-stereo", "--dataset", data.path().string(), "--board", "9x6",
+                         "--square-mm", mm, "--out", (out / "p.toml").string()});
+        EXPECT_EQ(r.code, kBadInput) << mm;
+        EXPECT_THAT(r.err, HasSubstr("not a square side of 1 to 1000 mm")) << mm << r.err;
+    }
 }
 
 TEST(CalibrateStereo, RefusesABoardSizeItCannotRead) {

@@ -23,6 +23,7 @@ namespace rangefinder::cli {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using Json = nlohmann::ordered_json;
 
 // A frame with a ruby disc of drawn radius `r` at (x, y), written as PNG.
@@ -65,6 +66,13 @@ TEST(Solve, PrintsAPlainLineWithoutJson) {
     const Outcome r = rangefinder({"solve", "--area", "13466.3"});
     EXPECT_EQ(r.code, kMeasured);
     EXPECT_EQ(r.out, "32.58 cm  ok\n");
+}
+
+// Issue 14 (smaller): an area beyond the cubic printed a negative distance.
+TEST(Solve, PrintsNoDistanceForAnAreaWithoutAPositiveRoot) {
+    const Outcome r = rangefinder({"solve", "--area", "1e308", "--json"});
+    EXPECT_EQ(r.code, kNotOk);
+    EXPECT_THAT(r.out, HasSubstr("\"distance_cm\":null,\"status\":\"out_of_range\""));
 }
 
 TEST(Solve, RefusesANegativeZeroOrNonFiniteArea) {
@@ -373,6 +381,15 @@ TEST_F(DatasetFixture, ANonNumericDistanceIsNamedWithItsLine) {
     EXPECT_THAT(r.err, HasSubstr("'far' is not a number"));
 }
 
+// Issue 14, defect 8: a header-only manifest measured 0 pairs and exited 0.
+TEST_F(DatasetFixture, AManifestWithoutPairsIsBadInput) {
+    dir.write("manifest.csv", "left,right,actual_cm\n");
+    const Outcome r = rangefinder({"measure", "--dataset", dir.path(), "--json"});
+    EXPECT_EQ(r.code, kBadInput);
+    EXPECT_EQ(r.out, "");
+    EXPECT_THAT(r.err, HasSubstr("manifest.csv: no pairs to measure"));
+}
+
 TEST_F(DatasetFixture, ARowWithAMissingFieldIsNamedWithItsLine) {
     dir.write("manifest.csv", "left,right,actual_cm\nl1.png,32.5\n");
     const Outcome r = rangefinder({"measure", "--dataset", dir.path()});
@@ -431,6 +448,32 @@ TEST(ConfigCheck, SaysOkForTheExampleAnd78ForABadFile) {
     const Outcome r = rangefinder({"config", "--check", bad});
     EXPECT_EQ(r.code, kBadConfig);
     EXPECT_THAT(r.err, HasSubstr(":2: measure.capture:"));
+}
+
+// Issue 14, defect 7: config --check said ok for a profile that measure then refused.
+TEST(ConfigCheck, LoadsTheProfileTheSettingsName) {
+    test::TempDir dir;
+    const auto settings = dir.write("rf.toml", "[ranging]\nprofile = \"gone.toml\"\n");
+    const Outcome r = rangefinder({"config", "--check", settings});
+    EXPECT_EQ(r.code, kBadConfig);
+    EXPECT_THAT(r.err, HasSubstr(settings.string() + ":2: ranging.profile: "));
+    EXPECT_THAT(r.err, HasSubstr("gone.toml"));
+    EXPECT_THAT(r.out, Not(HasSubstr("ok")));
+}
+
+// Issue 14, defects 2 and 6: a deep key crashed the CLI (139); a folder was empty settings.
+TEST(ConfigCheck, RefusesADeepKeyAndAFolderWith78) {
+    test::TempDir dir;
+    std::string deep = "[a";
+    for (int i = 0; i < 40000; ++i)
+        deep += ".a";
+    const auto dd = dir.write("dd.toml", deep + "]\n");
+    const Outcome d = rangefinder({"config", "--check", dd});
+    EXPECT_EQ(d.code, kBadConfig);
+    EXPECT_THAT(d.err, HasSubstr(dd.string() + ":1: a key nested more than 64 parts deep"));
+    const Outcome f = rangefinder({"config", "--check", dir.path().string()});
+    EXPECT_EQ(f.code, kBadConfig);
+    EXPECT_THAT(f.err, HasSubstr(": is a directory"));
 }
 
 // ---- help ------------------------------------------------------------------------------
