@@ -88,7 +88,7 @@ TEST(AManifest, ThatIsAFifoIsRefusedWithoutOpeningIt) {
     ASSERT_EQ(::mkfifo((dir / "manifest.csv").c_str(), 0600), 0);
     auto ds = readManifest(dir.path());
     ASSERT_FALSE(ds);
-    EXPECT_THAT(ds.error(), HasSubstr("manifest.csv\": is a FIFO, not a regular file"));
+    EXPECT_THAT(ds.error(), HasSubstr("manifest.csv: is a FIFO, not a regular file"));
 }
 
 std::string manifestError(const std::string& text) {
