@@ -63,6 +63,18 @@ if(Python3_Interpreter_FOUND)
 else()
     message(STATUS "rangefinder: no python3, so no layer check in ctest -L lint")
 endif()
+# clang-tidy (.clang-tidy) over the product's sources in this build's compile database, each
+# file re-checked only when it, its headers, its flags or the checks changed (cached outside the
+# build). Only a lint test: a user's build never runs clang-tidy. It uses two cores.
+find_program(RANGEFINDER_CLANG_TIDY clang-tidy)
+if(Python3_Interpreter_FOUND AND RANGEFINDER_CLANG_TIDY)
+    add_test(NAME tidy
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_tidy.py
+                     --build ${PROJECT_BINARY_DIR} --jobs 2)
+    set_tests_properties(tidy PROPERTIES LABELS lint PROCESSORS 2 TIMEOUT 3600)
+else()
+    message(STATUS "rangefinder: no clang-tidy (or python3), so no tidy check in ctest -L lint")
+endif()
 # The committed diagrams are what Graphviz draws of their .dot files.
 rangefinder_add_lint(diagrams check_diagrams.sh)
 
