@@ -65,15 +65,18 @@ else()
 endif()
 # clang-tidy (.clang-tidy) over the product's sources in this build's compile database, each
 # file re-checked only when it, its headers, its flags or the checks changed (cached outside the
-# build). Only a lint test: a user's build never runs clang-tidy. It uses two cores.
-find_program(RANGEFINDER_CLANG_TIDY clang-tidy)
-if(Python3_Interpreter_FOUND AND RANGEFINDER_CLANG_TIDY)
+# build). Only with -DRANGEFINDER_TIDY=ON: a user's build and its ctest never run clang-tidy.
+# It uses two cores; a cold run is long (several seconds of CPU a file), a warm one seconds.
+option(RANGEFINDER_TIDY "ctest -L lint runs clang-tidy (tests/tools/check_tidy.py)" OFF)
+if(RANGEFINDER_TIDY)
+    find_program(RANGEFINDER_CLANG_TIDY clang-tidy)
+    if(NOT Python3_Interpreter_FOUND OR NOT RANGEFINDER_CLANG_TIDY)
+        message(FATAL_ERROR "RANGEFINDER_TIDY needs clang-tidy and python3 (install_deps.sh --tests)")
+    endif()
     add_test(NAME tidy
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_tidy.py
                      --build ${PROJECT_BINARY_DIR} --jobs 2)
     set_tests_properties(tidy PROPERTIES LABELS lint PROCESSORS 2 TIMEOUT 3600)
-else()
-    message(STATUS "rangefinder: no clang-tidy (or python3), so no tidy check in ctest -L lint")
 endif()
 # The committed diagrams are what Graphviz draws of their .dot files.
 rangefinder_add_lint(diagrams check_diagrams.sh)
