@@ -144,7 +144,8 @@ void Appliance::trigger(core::Time at) {
         if (s.time <= at && s.time >= at - settings_.ringMaxAge)
             recent.push_back(s);
     if (recent.size() > settings_.pairsPerReading)
-        recent.erase(recent.begin(), recent.end() - settings_.pairsPerReading);
+        recent.erase(recent.begin(),
+                     recent.end() - static_cast<std::ptrdiff_t>(settings_.pairsPerReading));
     if (recent.size() == settings_.pairsPerReading) {
         complete(std::move(recent), at, ReadingKind::Press);
         return;

@@ -2,7 +2,7 @@
 // Two capture threads feeding a FramePairer; pairs, losses and timeouts handed to the caller.
 #include "drivers/camera/stereo_source.h"
 
-#include <time.h>
+#include <ctime>
 
 #include "base/log/log.h"
 

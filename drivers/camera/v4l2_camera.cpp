@@ -6,12 +6,12 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <span>
 
 #include <fcntl.h>
 #include <linux/videodev2.h>
 #include <sys/mman.h>
-#include <time.h>
 
 #include "base/log/log.h"
 #include "drivers/camera/mjpeg_decoder.h"
@@ -539,7 +539,9 @@ tl::expected<Frame, FrameError> V4l2Camera::dequeue(core::Time deadline) {
                 // Copied out before the buffer goes back to the driver: the Frame owns it.
                 frame.image.create(s.info.height, s.info.width, CV_8UC2);
                 for (int y = 0; y < s.info.height; ++y)
-                    std::memcpy(frame.image.ptr(y), mapped.data() + y * s.info.bytesPerLine, row);
+                    std::memcpy(frame.image.ptr(y),
+                                mapped.data() + static_cast<std::size_t>(y) * s.info.bytesPerLine,
+                                row);
                 frame.format = core::PixelFormat::Yuyv;
             }
         }
