@@ -112,7 +112,7 @@ def selectEntries(database, files, tests):
             continue
         entries[relative] = dict(entry, file=str(path))
     if files:
-        wanted = [Path(f).resolve().relative_to(ROOT).as_posix() for f in files]
+        wanted = [os.path.relpath(Path(f).resolve(), ROOT) for f in files]
         missing = [f for f in wanted if f not in entries]
         if missing:
             fail(f"not in the compile database: {' '.join(missing)} (a .cpp the build compiles)")
@@ -161,10 +161,10 @@ def report(entries, todo, findings, seconds):
     if not findings:
         print(f"tidy: clean ({checked})")
         return
-    where = sorted({(m[0], m[2]) for out in findings.values() for m in FINDING.findall(out)})
+    where = sorted({m for out in findings.values() for m in FINDING.findall(out)})
     print(f"tidy: FAILED in {len(findings)} of {checked}:")
-    for path, checks in where:
-        print(f"  {path}: {checks.replace(',-warnings-as-errors', '')}")
+    for path, line, checks in where:
+        print(f"  {path}:{line}: {checks.replace(',-warnings-as-errors', '')}")
     print("Fix them (or disable a check with its reason in .clang-tidy; NOLINT(check) only with "
           "a reason on the line), then re-run one file with\n"
           f"  tests/tools/check_tidy.py {' '.join(sorted(findings)[:3])}")
