@@ -37,13 +37,18 @@ def fail(message):
 
 def cacheDir():
     if "RANGEFINDER_TIDY_CACHE" in os.environ:
-        path = Path(os.environ["RANGEFINDER_TIDY_CACHE"])
+        candidates = [Path(os.environ["RANGEFINDER_TIDY_CACHE"])]
     else:
-        path = Path("/var/cache/rangefinder-ci/clang-tidy")
-        if not os.access(path.parent if not path.exists() else path, os.W_OK):
-            path = Path.home() / ".cache/rangefinder/clang-tidy"
-    path.mkdir(parents=True, exist_ok=True)
-    return path
+        candidates = [Path("/var/cache/rangefinder-ci/clang-tidy"),
+                      Path.home() / ".cache/rangefinder/clang-tidy"]
+    for path in candidates:
+        try:
+            path.mkdir(parents=True, exist_ok=True)
+            if os.access(path, os.W_OK):
+                return path
+        except OSError:
+            continue
+    fail(f"cannot write the cache {candidates[-1]} (set RANGEFINDER_TIDY_CACHE)")
 
 
 def arguments(entry):
