@@ -13,9 +13,7 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
-
-extern char** environ;
+#include <unistd.h> // environ (GNU)
 
 namespace rangefinder::cli::gnuplot {
 namespace {
