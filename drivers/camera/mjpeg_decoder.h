@@ -20,6 +20,8 @@ public:
     ~MjpegDecoder();
     MjpegDecoder(MjpegDecoder&&) noexcept;
     MjpegDecoder& operator=(MjpegDecoder&&) noexcept;
+    MjpegDecoder(const MjpegDecoder&) = delete;
+    MjpegDecoder& operator=(const MjpegDecoder&) = delete;
 
     // The frame size in the JPEG's header, read without decoding (a file's size is checked
     // against the limits before anything is allocated for its pixels).

@@ -62,6 +62,7 @@ public:
         : sys_(o.sys_), addr_(std::exchange(o.addr_, nullptr)), length_(o.length_) {}
     MappedBuffer& operator=(MappedBuffer&&) = delete;
     MappedBuffer(const MappedBuffer&) = delete;
+    MappedBuffer& operator=(const MappedBuffer&) = delete;
     ~MappedBuffer() {
         if (addr_)
             sys_->munmap(addr_, length_);
@@ -118,6 +119,7 @@ std::string_view toString(CaptureFormat format) {
 struct V4l2Camera::Session {
     Session(Sys& s, std::string n) : sys(s), node(std::move(n)) {}
     Session(const Session&) = delete;
+    Session& operator=(const Session&) = delete;
     ~Session() {
         stopStreaming();
         releaseBuffers();
