@@ -10,7 +10,7 @@ namespace rangefinder::drivers {
 namespace {
 
 std::chrono::nanoseconds absolute(std::chrono::nanoseconds d) {
-    return d < d.zero() ? -d : d;
+    return d < std::chrono::nanoseconds::zero() ? -d : d;
 }
 
 } // namespace
@@ -51,8 +51,10 @@ tl::expected<void, StereoError> StereoSource::start() {
         }
     }
     running_ = true;
-    leftThread_ = std::jthread([this](std::stop_token st) { capture(core::Side::Left, st); });
-    rightThread_ = std::jthread([this](std::stop_token st) { capture(core::Side::Right, st); });
+    leftThread_ =
+        std::jthread([this](const std::stop_token& st) { capture(core::Side::Left, st); });
+    rightThread_ =
+        std::jthread([this](const std::stop_token& st) { capture(core::Side::Right, st); });
     if (failure)
         return tl::unexpected(*failure);
     return {};
@@ -71,7 +73,7 @@ void StereoSource::stop() {
     running_ = false;
 }
 
-void StereoSource::capture(core::Side side, std::stop_token stop) {
+void StereoSource::capture(core::Side side, const std::stop_token& stop) {
     Channel& c = channel(side);
     while (!stop.stop_requested()) {
         auto r = c.source->next(settings_.captureTimeout);

@@ -84,7 +84,7 @@ private:
     const Channel& channel(core::Side side) const {
         return side == core::Side::Left ? left_ : right_;
     }
-    void capture(core::Side side, std::stop_token stop);
+    void capture(core::Side side, const std::stop_token& stop);
     std::optional<StereoError> lossToReport(bool all);
 
     StereoSettings settings_;
