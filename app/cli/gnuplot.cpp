@@ -14,11 +14,9 @@
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <unistd.h>
+#include <unistd.h> // environ (GNU)
 
 #include "base/core/regular_file.h"
-
-extern char** environ;
 
 namespace rangefinder::cli::gnuplot {
 namespace {

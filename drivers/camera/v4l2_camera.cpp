@@ -6,12 +6,12 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <span>
 
 #include <fcntl.h>
 #include <linux/videodev2.h>
 #include <sys/mman.h>
-#include <time.h>
 
 #include "base/log/log.h"
 #include "drivers/camera/mjpeg_decoder.h"
@@ -62,6 +62,7 @@ public:
         : sys_(o.sys_), addr_(std::exchange(o.addr_, nullptr)), length_(o.length_) {}
     MappedBuffer& operator=(MappedBuffer&&) = delete;
     MappedBuffer(const MappedBuffer&) = delete;
+    MappedBuffer& operator=(const MappedBuffer&) = delete;
     ~MappedBuffer() {
         if (addr_)
             sys_->munmap(addr_, length_);
@@ -118,6 +119,7 @@ std::string_view toString(CaptureFormat format) {
 struct V4l2Camera::Session {
     Session(Sys& s, std::string n) : sys(s), node(std::move(n)) {}
     Session(const Session&) = delete;
+    Session& operator=(const Session&) = delete;
     ~Session() {
         stopStreaming();
         releaseBuffers();
@@ -539,7 +541,9 @@ tl::expected<Frame, FrameError> V4l2Camera::dequeue(core::Time deadline) {
                 // Copied out before the buffer goes back to the driver: the Frame owns it.
                 frame.image.create(s.info.height, s.info.width, CV_8UC2);
                 for (int y = 0; y < s.info.height; ++y)
-                    std::memcpy(frame.image.ptr(y), mapped.data() + y * s.info.bytesPerLine, row);
+                    std::memcpy(frame.image.ptr(y),
+                                mapped.data() + static_cast<std::size_t>(y) * s.info.bytesPerLine,
+                                row);
                 frame.format = core::PixelFormat::Yuyv;
             }
         }
