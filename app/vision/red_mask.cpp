@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// HSV conversion, two-band red threshold and erosion, each writing into a caller's buffer.
+// HSV conversion and the two-band red threshold, each writing into a caller's buffer.
 #include "app/vision/red_mask.h"
 
 #include <stdexcept>
@@ -9,23 +9,30 @@
 
 namespace rangefinder::vision {
 
-void toHsv(const cv::Mat& frame, PixelFormat format, cv::Mat& hsv, cv::Mat& scratch) {
+void requireFrame(const cv::Mat& frame, PixelFormat format) {
     if (frame.empty())
-        throw std::invalid_argument("toHsv: empty frame");
+        throw std::invalid_argument("empty frame");
     switch (format) {
     case PixelFormat::Bgr:
         if (frame.type() != CV_8UC3)
-            throw std::invalid_argument("toHsv: a BGR frame must be CV_8UC3");
-        cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV);
+            throw std::invalid_argument("a BGR frame must be CV_8UC3");
         return;
     case PixelFormat::Yuyv:
         if (frame.type() != CV_8UC2 || frame.cols % 2 != 0)
-            throw std::invalid_argument("toHsv: a YUYV frame must be CV_8UC2 with an even width");
-        cv::cvtColor(frame, scratch, cv::COLOR_YUV2BGR_YUYV);
-        cv::cvtColor(scratch, hsv, cv::COLOR_BGR2HSV);
+            throw std::invalid_argument("a YUYV frame must be CV_8UC2 with an even width");
         return;
     }
-    throw std::invalid_argument("toHsv: unknown pixel format");
+    throw std::invalid_argument("unknown pixel format");
+}
+
+void toHsv(const cv::Mat& frame, PixelFormat format, cv::Mat& hsv, cv::Mat& scratch) {
+    requireFrame(frame, format);
+    if (format == PixelFormat::Bgr) {
+        cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV);
+        return;
+    }
+    cv::cvtColor(frame, scratch, cv::COLOR_YUV2BGR_YUYV);
+    cv::cvtColor(scratch, hsv, cv::COLOR_BGR2HSV);
 }
 
 void redMask(const cv::Mat& hsv, const RedThreshold& red, cv::Mat& mask, cv::Mat& scratch) {
@@ -34,16 +41,6 @@ void redMask(const cv::Mat& hsv, const RedThreshold& red, cv::Mat& mask, cv::Mat
     cv::inRange(hsv, cv::Scalar(red.hueHighMin, red.satMin, red.valMin),
                 cv::Scalar(red.hueHighMax, red.satMax, red.valMax), scratch);
     cv::bitwise_or(mask, scratch, mask);
-}
-
-void erodeMask(const cv::Mat& mask, int iterations, int kernelSize, cv::Mat& eroded) {
-    if (iterations <= 0) {
-        mask.copyTo(eroded);
-        return;
-    }
-    const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, {kernelSize, kernelSize});
-    // The default border value of erode is "+infinity": the outside never erodes a blob.
-    cv::erode(mask, eroded, kernel, {-1, -1}, iterations);
 }
 
 } // namespace rangefinder::vision

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The colour stages of the pipeline: camera frame -> HSV -> binary red mask -> eroded mask.
+// The colour rule of the pipeline: camera frame -> HSV -> binary red mask, with OpenCV.
 #pragma once
 
 #include <opencv2/core/mat.hpp>
@@ -12,16 +12,16 @@ namespace rangefinder::vision {
 // packed YUYV 4:2:2 (CV_8UC2, one Y and one alternating U/V per pixel: V4L2_PIX_FMT_YUYV).
 enum class PixelFormat { Bgr, Yuyv };
 
+// Throws std::invalid_argument, saying what is wrong, unless `frame` is a non-empty image of
+// `format` (BGR: CV_8UC3; YUYV: CV_8UC2 with an even width).
+void requireFrame(const cv::Mat& frame, PixelFormat format);
+
 // Converts a frame to HSV (OpenCV's 0..179 hue) in `hsv`, reusing its buffer. `scratch`
-// holds the BGR intermediate of a YUYV frame. Throws std::invalid_argument when the Mat's
-// type does not match `format`.
+// holds the BGR intermediate of a YUYV frame. Throws as requireFrame.
 void toHsv(const cv::Mat& frame, PixelFormat format, cv::Mat& hsv, cv::Mat& scratch);
 
-// 255 where the pixel is red (either hue band, within the S and V limits), 0 elsewhere.
+// 255 where the pixel is red (either hue band, within the S and V limits), 0 elsewhere. The
+// one definition of "red": the fused detector's table (red_table.h) is built with it.
 void redMask(const cv::Mat& hsv, const RedThreshold& red, cv::Mat& mask, cv::Mat& scratch);
-
-// `iterations` erosions with a kernelSize x kernelSize rectangle. Pixels outside the image
-// count as set, so a blob cut by the border keeps touching it.
-void erodeMask(const cv::Mat& mask, int iterations, int kernelSize, cv::Mat& eroded);
 
 } // namespace rangefinder::vision

@@ -18,6 +18,8 @@ struct RedThreshold {
     int satMax = 255;
     int valMin = 100;
     int valMax = 235;
+
+    bool operator==(const RedThreshold&) const = default;
 };
 
 // What counts as the target: the thesis' red disc, or any red object (for measuring the

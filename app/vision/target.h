@@ -1,16 +1,21 @@
 // SPDX-License-Identifier: Apache-2.0
-// The shape stage: the connected red components of a mask -> the measured target blob.
+// The shape stage: the red components of a frame -> the measured target blob; the detector.
 #pragma once
 
+#include <memory>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include "app/vision/bit_mask.h"
+#include "app/vision/components.h"
 #include "app/vision/edge.h"
 #include "app/vision/red_mask.h"
+#include "app/vision/red_table.h"
 #include "app/vision/settings.h"
 
 namespace rangefinder::vision {
@@ -46,31 +51,64 @@ struct Detection {
     int candidates = 0; // components of at least the minimum area
 };
 
-// Finds the target among the connected components (8-connected) of a binary mask: the
-// largest component that is big enough, round enough and inside the frame, so a small red
-// distractor elsewhere does not add to its area.
-Detection findTarget(const cv::Mat& mask, const VisionSettings& settings);
+// The buffers of chooseTarget, kept between frames.
+struct ChoiceBuffers {
+    std::vector<int> candidates;
+    cv::Mat component;
+};
 
-// The whole pipeline for one camera, keeping its intermediate images between frames so a
-// stream of frames is processed without allocating.
+struct Choice {
+    Detection detection;
+    int target = -1; // the index of the measured target in the components, -1 for none
+};
+
+// Finds the target among the connected components (8-connected, in OpenCV's label order) of
+// the eroded mask of a frame of size `frame`: the largest component that is big enough, round
+// enough and inside the frame, so a small red distractor elsewhere does not add to its area.
+// Roundness is measured, on the component's own pixels inside its box, only for the
+// candidates looked at until the target is found.
+Choice chooseTarget(std::span<const ComponentStats> components, const ComponentImage& image,
+                    cv::Size frame, const VisionSettings& settings, ChoiceBuffers& buffers);
+
+// The sub-pixel edge of the chosen target, fitted in the region edgeRegion gives: `bgr` is the
+// frame's BGR pixels there, and the target is drawn from `image`.
+void addEdge(Blob& blob, const cv::Mat& bgr, cv::Rect region, const ComponentImage& image,
+             int target, const VisionSettings& settings, EdgeBuffers& buffers,
+             const EdgePrimitives& primitives = kFastEdgePrimitives);
+
+// The whole pipeline for one camera, fused: one pass over the camera's own pixels (YUYV or
+// BGR) through a RedTable, the erosion on bit rows, run-length labelling, then chooseTarget.
+// It gives exactly what the OpenCV path gives (tests/unit/support/reference_detector.h: the
+// property test holds it to that), keeps its buffers between frames and allocates nothing
+// per frame but the found blob's outline and edge.
 class TargetDetector {
 public:
     explicit TargetDetector(VisionSettings settings = {});
 
+    // Throws std::invalid_argument when the frame does not match `format` (requireFrame).
     Detection detect(const cv::Mat& frame, PixelFormat format = PixelFormat::Bgr);
 
     const VisionSettings& settings() const { return settings_; }
-    const cv::Mat& redMask() const { return mask_; }      // before erosion
-    const cv::Mat& erodedMask() const { return eroded_; } // what findTarget measured
+    // New settings; the red tables are made again when the thresholds change.
+    void setSettings(const VisionSettings& settings);
+    // Uses `table` for frames of its format (its thresholds are not checked): for tests.
+    void useTable(std::shared_ptr<const RedTable> table);
+
+    // The last frame's masks, drawn as CV_8U images (for tests and debugging, not per frame).
+    cv::Mat redMask() const { return mask_.toMat(); }      // before erosion
+    cv::Mat erodedMask() const { return eroded_.toMat(); } // what chooseTarget measured
 
 private:
-    friend Detection findTarget(const cv::Mat&, const VisionSettings&);
-    Detection measure(const cv::Mat& mask);
+    const RedTable& table(PixelFormat format);
+    void classify(const cv::Mat& frame, const RedTable& table);
+    void fitEdge(Blob& blob, const cv::Mat& frame, PixelFormat format, int target);
 
     VisionSettings settings_;
-    cv::Mat bgr_, hsv_, mask_, scratch_, eroded_;
-    cv::Mat labels_, stats_, centroids_, component_;
-    int targetLabel_ = 0; // the label of the measured target in labels_, 0 for none
+    std::shared_ptr<const RedTable> tables_[2]; // BGR, YUYV: made at the first frame of each
+    BitMask mask_, eroded_, scratch_;
+    ComponentLabeller labeller_;
+    ChoiceBuffers choiceBuffers_;
+    cv::Mat bgr_; // the edge region of a YUYV frame, converted
     EdgeBuffers edgeBuffers_;
 };
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Tests of the colour stages: HSV conversion, the two red bands, erosion, YUYV input.
+// Tests of the colour rule: HSV conversion, the two red bands, YUYV input, bad frames.
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -59,32 +59,6 @@ TEST(ARedMask, FindsTheRubyTargetColour) {
     EXPECT_EQ(cv::countNonZero(mask), 64 * 48);
 }
 
-TEST(AnErosion, RemovesThreePixelsFromEverySideWithThreeIterations) {
-    cv::Mat mask = cv::Mat::zeros(60, 60, CV_8U);
-    mask(cv::Rect(20, 20, 20, 20)).setTo(255);
-    cv::Mat eroded;
-    erodeMask(mask, 3, 3, eroded);
-    EXPECT_EQ(cv::countNonZero(eroded), 14 * 14);
-    EXPECT_EQ(eroded.at<uchar>(23, 23), 255);
-    EXPECT_EQ(eroded.at<uchar>(22, 22), 0);
-}
-
-TEST(AnErosion, KeepsABlobCutByTheBorderTouchingIt) {
-    cv::Mat mask = cv::Mat::zeros(60, 60, CV_8U);
-    mask(cv::Rect(0, 20, 20, 20)).setTo(255);
-    cv::Mat eroded;
-    erodeMask(mask, 3, 3, eroded);
-    EXPECT_EQ(eroded.at<uchar>(30, 0), 255);
-}
-
-TEST(AnErosion, WithNoIterationsCopiesTheMask) {
-    cv::Mat mask = cv::Mat::zeros(10, 10, CV_8U);
-    mask.at<uchar>(5, 5) = 255;
-    cv::Mat eroded;
-    erodeMask(mask, 0, 3, eroded);
-    EXPECT_EQ(cv::countNonZero(eroded), 1);
-}
-
 TEST(AYuyvFrame, GivesTheSameMaskAsTheBgrFrameItWasMadeFrom) {
     cv::Mat frame = test::paper();
     test::drawDisc(frame, {320, 240}, 60, test::kRuby);
@@ -105,6 +79,8 @@ TEST(AFrameOfTheWrongType, IsRefused) {
     EXPECT_THROW(toHsv(cv::Mat(4, 4, CV_8UC3), PixelFormat::Yuyv, hsv, scratch),
                  std::invalid_argument);
     EXPECT_THROW(toHsv(cv::Mat(), PixelFormat::Bgr, hsv, scratch), std::invalid_argument);
+    EXPECT_THROW(toHsv(cv::Mat(4, 5, CV_8UC2), PixelFormat::Yuyv, hsv, scratch),
+                 std::invalid_argument);
 }
 
 } // namespace
