@@ -16,6 +16,7 @@
 
 #include "app/vision/target.h"
 #include "drivers/camera/dataset.h"
+#include "drivers/camera/image_file.h"
 #include "tests/unit/support/reference_detector.h"
 #include "tests/unit/support/synth.h"
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include "app/vision/target.h"
+#include "drivers/camera/image_file.h"
 #include "tests/data/data_support.h"
 #include "tests/unit/support/detection_diff.h"
 #include "tests/unit/support/reference_detector.h"
