@@ -118,7 +118,8 @@ void describe(Config& c, Binder& b) {
     b.enumeration(
         "format", cam.format,
         Choices<PixelEncoding>{{"yuyv", PixelEncoding::Yuyv}, {"mjpeg", PixelEncoding::Mjpeg}},
-        "pixel format; yuyv falls back to mjpeg when USB bandwidth is short");
+        "pixel format; yuyv falls back to mjpeg when USB bandwidth is short\n"
+        "(replay: yuyv plays the images packed as YUYV, mjpeg as the decoded BGR)");
     b.integer("input", cam.input, -1, 64, "V4L2 input to select first (-1: leave it)");
     b.integer("exposure", cam.exposure, 0, 100000,
               "fixed exposure (UVC: 100 us units); 0: automatic");

@@ -37,6 +37,8 @@ makeCamera(const config::CameraSettings& c, drivers::Side side) {
         s.dataset = c.dataset;
         s.side = side;
         s.fps = c.fps > 0 ? c.fps : 30;
+        s.format = c.format == config::PixelEncoding::Yuyv ? drivers::PixelFormat::Yuyv
+                                                           : drivers::PixelFormat::Bgr;
         return std::make_unique<drivers::ReplayCamera>(s);
     }
     case config::CameraSource::Libcamera: {

@@ -24,14 +24,20 @@ else()
     set(libcamera_source libcamera_unavailable.cpp)
 endif()
 
+# BGR <-> YUYV on its own, so that the tests' frame helpers link none of the camera backends.
+add_library(rangefinder_frame_convert frame_convert.cpp)
+target_include_directories(rangefinder_frame_convert PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rangefinder_frame_convert PUBLIC opencv_core tl::expected
+    PRIVATE opencv_imgproc)
+
 add_library(rangefinder_camera
     dataset.cpp image_file.cpp png_codec.cpp device_path.cpp v4l2_device.cpp v4l2_controls.cpp
     mjpeg_decoder.cpp
-    v4l2_camera.cpp replay_camera.cpp frame_pairer.cpp stereo_source.cpp frame_convert.cpp
+    v4l2_camera.cpp replay_camera.cpp frame_pairer.cpp stereo_source.cpp
     camera_list.cpp reopener.cpp ${libcamera_source})
 target_include_directories(rangefinder_camera PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_camera
-    PUBLIC opencv_core tl::expected rangefinder_sys Threads::Threads
+    PUBLIC opencv_core tl::expected rangefinder_sys rangefinder_frame_convert Threads::Threads
     PRIVATE opencv_imgproc rangefinder_log PkgConfig::TURBOJPEG PkgConfig::SPNG)
 if(LIBCAMERA_FOUND)
     target_link_libraries(rangefinder_camera PRIVATE PkgConfig::LIBCAMERA)

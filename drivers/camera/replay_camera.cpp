@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "drivers/camera/dataset.h"
+#include "drivers/camera/frame_convert.h"
 #include "drivers/camera/image_file.h"
 
 namespace rangefinder::drivers {
@@ -37,6 +38,15 @@ tl::expected<void, FrameError> ReplayCamera::open() {
             return tl::unexpected(FrameError{FrameErrorKind::Failed,
                                              dataset->manifest.string() + ":" +
                                                  std::to_string(row.line) + ": " + image.error()});
+        if (settings_.format == PixelFormat::Yuyv) {
+            if (image->cols % 2 != 0)
+                return tl::unexpected(FrameError{
+                    FrameErrorKind::Failed, dataset->manifest.string() + ":" +
+                                                std::to_string(row.line) + ": the image is " +
+                                                std::to_string(image->cols) +
+                                                " pixels wide; YUYV needs an even width"});
+            *image = toYuyv(*image);
+        }
         images.push_back(std::move(*image));
     }
     images_ = std::move(images);
@@ -74,7 +84,7 @@ tl::expected<Frame, FrameError> ReplayCamera::next(std::chrono::milliseconds tim
     Frame frame;
     // A copy: the caller may write into its frame without changing the next loop's.
     frame.image = images_[sequence_ % images_.size()].clone();
-    frame.format = PixelFormat::Bgr;
+    frame.format = settings_.format;
     frame.time = (start_ + sequence_ * period_).time_since_epoch();
     frame.sequence = static_cast<std::uint32_t>(sequence_);
     ++sequence_;

@@ -19,6 +19,9 @@ struct ReplaySettings {
     // frames (counted as dropped), as with a camera. Unpaced: every frame at once, in order,
     // with timestamps still 1/fps apart (tests, batch runs).
     bool paced = true;
+    // The frames as the camera would send them: BGR (what an MJPEG camera's frames decode to)
+    // or YUYV (each image packed at open(), as a UVC camera sends it raw).
+    PixelFormat format = PixelFormat::Bgr;
 };
 
 class ReplayCamera final : public FrameSource {
@@ -30,7 +33,7 @@ public:
     // error naming the manifest line), so playing never stalls on the disk.
     tl::expected<void, FrameError> open() override;
     void close() override;
-    // BGR frames of the dataset in manifest order, looping; time = CLOCK_MONOTONIC of the
+    // The frames of the dataset in manifest order, in the settings' format, looping; time = CLOCK_MONOTONIC of the
     // frame's slot (open time + sequence / fps), sequence counting up across loops.
     tl::expected<Frame, FrameError> next(std::chrono::milliseconds timeout) override;
     bool streaming() const override { return !images_.empty(); }

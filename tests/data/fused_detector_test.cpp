@@ -10,13 +10,16 @@
 
 #include "app/vision/target.h"
 #include "drivers/camera/image_file.h"
-#include "tests/data/data_support.h"
 #include "tests/unit/support/detection_diff.h"
 #include "tests/unit/support/reference_detector.h"
 #include "tests/unit/support/synth.h"
 
 namespace rangefinder::datatest {
 namespace {
+
+std::filesystem::path dataDir(const std::string& name = {}) {
+    return std::filesystem::path(RANGEFINDER_TEST_DATA_DIR) / name;
+}
 
 using vision::PixelFormat;
 using vision::VisionSettings;
@@ -34,9 +37,10 @@ const std::vector<Frame>& everyFrame() {
             const std::string ext = entry.path().extension().string();
             if (ext != ".jpg" && ext != ".png")
                 continue;
-            cv::Mat bgr = cv::imread(entry.path().string(), cv::IMREAD_COLOR);
-            if (!bgr.empty())
-                out.push_back({std::filesystem::relative(entry.path(), dataDir()).string(), bgr});
+            auto bgr = drivers::loadImage(entry.path());
+            EXPECT_TRUE(bgr) << bgr.error();
+            if (bgr)
+                out.push_back({std::filesystem::relative(entry.path(), dataDir()).string(), *bgr});
         }
         std::sort(out.begin(), out.end(),
                   [](const Frame& a, const Frame& b) { return a.name < b.name; });
@@ -89,7 +93,7 @@ TEST(TheFusedDetector, GivesTheReferenceResultOnEveryRecordedFrame) {
 // The colour most of the target's pixels have in the first exp2 frame, as YUYV.
 vision::ColourKey commonestRedColour() {
     const cv::Mat yuyv =
-        test::toYuyv(cv::imread((dataDir("exp2") / "25.0cm_01_left.jpg").string()));
+        test::toYuyv(drivers::loadImage(dataDir("exp2") / "25.0cm_01_left.jpg").value());
     const auto table = vision::RedTable::shared(PixelFormat::Yuyv, {});
     std::map<vision::ColourKey, int> count;
     for (int y = 0; y < yuyv.rows; ++y)

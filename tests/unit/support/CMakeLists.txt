@@ -4,8 +4,8 @@
 add_library(rangefinder_test_support synth.cpp temp_dir.cpp reference_detector.cpp
             detection_diff.cpp)
 target_include_directories(rangefinder_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rangefinder_test_support PUBLIC rangefinder_vision opencv_core
-    opencv_imgproc)
+target_link_libraries(rangefinder_test_support PUBLIC rangefinder_vision
+    rangefinder_frame_convert opencv_core opencv_imgproc)
 
 # Encoded images and hostile edits of them. Apart, so that only the tests using it load
 # imgcodecs (with its ~140 libraries every test process would start slower).

@@ -5,6 +5,8 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include "drivers/camera/frame_convert.h"
+
 namespace rangefinder::test {
 
 // Colours as BGR.
@@ -20,6 +22,6 @@ cv::Mat paper(cv::Size size = {640, 480});
 void drawDisc(cv::Mat& frame, cv::Point2d centre, double radius, const cv::Scalar& bgr);
 
 // Packs a BGR frame into YUYV 4:2:2 (BT.601 limited range, as UVC cameras send it).
-cv::Mat toYuyv(const cv::Mat& bgr);
+using drivers::toYuyv;
 
 } // namespace rangefinder::test

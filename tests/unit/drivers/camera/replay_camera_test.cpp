@@ -79,6 +79,31 @@ TEST_F(AReplayCamera, PlaysTheRightColumnWhenAsked) {
     EXPECT_THAT(camera.name(), HasSubstr("(right)"));
 }
 
+TEST_F(AReplayCamera, PlaysYuyvAsARawUvcCameraWouldWhenAsked) {
+    ReplaySettings s = settings();
+    s.format = PixelFormat::Yuyv;
+    ReplayCamera camera(s);
+    ASSERT_TRUE(camera.open());
+    auto f = camera.next(0ms);
+    ASSERT_TRUE(f) << f.error().message;
+    EXPECT_EQ(f->format, PixelFormat::Yuyv);
+    ASSERT_EQ(f->image.type(), CV_8UC2);
+    EXPECT_EQ(f->image.size(), cv::Size(64, 48));
+    // Grey 10: BT.601 limited range luma 16 + 0.859 * 10, chroma at 128.
+    EXPECT_EQ(f->image.at<cv::Vec2b>(0, 0)[0], 25);
+    EXPECT_EQ(f->image.at<cv::Vec2b>(0, 0)[1], 128);
+}
+
+TEST_F(AReplayCamera, RefusesAsYuyvAnImageOfOddWidthNamingTheManifestLine) {
+    cv::imwrite((dir / "img/l1.png").string(), cv::Mat(48, 63, CV_8UC3, cv::Scalar::all(20)));
+    ReplaySettings s = settings();
+    s.format = PixelFormat::Yuyv;
+    ReplayCamera camera(s);
+    auto r = camera.open();
+    ASSERT_FALSE(r);
+    EXPECT_THAT(r.error().message, HasSubstr("manifest.csv:3: the image is 63 pixels wide"));
+}
+
 TEST_F(AReplayCamera, StampsFramesOneFramePeriodApartOnTheMonotonicClock) {
     ReplayCamera camera(settings());
     const auto before = std::chrono::steady_clock::now().time_since_epoch();
