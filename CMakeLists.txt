@@ -15,9 +15,13 @@ endif()
 # packager's build, where a newer compiler's new warning must not break the build.
 option(RANGEFINDER_WERROR "Treat compiler warnings as errors" OFF)
 option(RANGEFINDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RANGEFINDER_TSAN "Build with ThreadSanitizer (the threaded units: ctest -L threads)" OFF)
 option(BUILD_TESTING "Build the tests" ON)
+# The package build (debian/rules) leaves the benchmarks out: a packager runs the unit tests.
+option(RANGEFINDER_BENCHMARKS "Build the benchmarks (ctest label bench)" ON)
 
 include(GNUInstallDirs)
+include(cmake/layers.cmake)
 if(BUILD_TESTING)
     enable_testing()
 endif()
@@ -28,10 +32,17 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-
 if(RANGEFINDER_WERROR)
     add_compile_options(-Werror)
 endif()
+if(RANGEFINDER_SANITIZE AND RANGEFINDER_TSAN)
+    message(FATAL_ERROR "RANGEFINDER_SANITIZE and RANGEFINDER_TSAN cannot be combined")
+endif()
 if(RANGEFINDER_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                         -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined)
+endif()
+if(RANGEFINDER_TSAN)
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=thread)
 endif()
 
 # Only the OpenCV modules the code uses are linked; no shipped program links imgcodecs (PNG is
@@ -45,8 +56,8 @@ find_package(tl-expected 1.0 REQUIRED)
 # Each folder is one library (or program) with its own CMakeLists.txt; a folder that does
 # not exist yet is simply not built.
 set(RANGEFINDER_FOLDERS
-    app/version app/log app/vision app/ranging app/config app/history app/appliance
-    ui drivers/sys drivers/camera drivers/gpio drivers/lcd
+    base/core base/log app/version app/vision app/ranging app/config app/history app/appliance
+    ui drivers/sys drivers/camera drivers/gpio drivers/lcd app/devices
     app/cli app/daemon systemd enclosure_cad)
 foreach(folder IN LISTS RANGEFINDER_FOLDERS)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
@@ -57,3 +68,4 @@ endforeach()
 if(BUILD_TESTING)
     add_subdirectory(tests)
 endif()
+rangefinder_write_links(${PROJECT_BINARY_DIR}/layer_links.txt)

@@ -4,6 +4,6 @@
 # calibration chessboards' corners.
 add_library(rangefinder_vision settings.cpp red_mask.cpp red_table.cpp bit_mask.cpp
             components.cpp target.cpp detector.cpp edge.cpp chessboard.cpp)
-target_include_directories(rangefinder_vision PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rangefinder_vision PUBLIC opencv_core opencv_imgproc
+rangefinder_expose(rangefinder_vision)
+target_link_libraries(rangefinder_vision PUBLIC rangefinder_core opencv_core opencv_imgproc
     PRIVATE opencv_calib3d)

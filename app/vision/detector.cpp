@@ -7,8 +7,8 @@
 namespace rangefinder::vision {
 namespace {
 
-int formatIndex(PixelFormat format) {
-    return format == PixelFormat::Bgr ? 0 : 1;
+int formatIndex(core::PixelFormat format) {
+    return format == core::PixelFormat::Bgr ? 0 : 1;
 }
 
 } // namespace
@@ -25,14 +25,14 @@ void TargetDetector::useTable(std::shared_ptr<const RedTable> table) {
     tables_[formatIndex(table->format())] = std::move(table);
 }
 
-const RedTable& TargetDetector::table(PixelFormat format) {
+const RedTable& TargetDetector::table(core::PixelFormat format) {
     std::shared_ptr<const RedTable>& table = tables_[formatIndex(format)];
     if (!table)
         table = RedTable::shared(format, settings_.red);
     return *table;
 }
 
-Detection TargetDetector::detect(const cv::Mat& frame, PixelFormat format) {
+Detection TargetDetector::detect(const cv::Mat& frame, core::PixelFormat format) {
     requireFrame(frame, format);
     classify(frame, table(format));
     erode(mask_, erosionRadius(settings_.erodeIterations, settings_.erodeKernelSize), eroded_,
@@ -51,11 +51,11 @@ void TargetDetector::classify(const cv::Mat& frame, const RedTable& table) {
         table.classifyRow(frame.ptr<std::uint8_t>(y), frame.cols, mask_.row(y));
 }
 
-void TargetDetector::fitEdge(Blob& blob, const cv::Mat& frame, PixelFormat format, int target) {
+void TargetDetector::fitEdge(Blob& blob, const cv::Mat& frame, core::PixelFormat format, int target) {
     const cv::Rect region =
         edgeRegion(blob.box, erosionRadius(settings_.erodeIterations, settings_.erodeKernelSize),
                    frame.size());
-    if (format == PixelFormat::Bgr) {
+    if (format == core::PixelFormat::Bgr) {
         addEdge(blob, frame(region), region, labeller_, target, settings_, edgeBuffers_);
         return;
     }

@@ -9,15 +9,15 @@
 
 namespace rangefinder::vision {
 
-void requireFrame(const cv::Mat& frame, PixelFormat format) {
+void requireFrame(const cv::Mat& frame, core::PixelFormat format) {
     if (frame.empty())
         throw std::invalid_argument("empty frame");
     switch (format) {
-    case PixelFormat::Bgr:
+    case core::PixelFormat::Bgr:
         if (frame.type() != CV_8UC3)
             throw std::invalid_argument("a BGR frame must be CV_8UC3");
         return;
-    case PixelFormat::Yuyv:
+    case core::PixelFormat::Yuyv:
         if (frame.type() != CV_8UC2 || frame.cols % 2 != 0)
             throw std::invalid_argument("a YUYV frame must be CV_8UC2 with an even width");
         return;
@@ -25,9 +25,9 @@ void requireFrame(const cv::Mat& frame, PixelFormat format) {
     throw std::invalid_argument("unknown pixel format");
 }
 
-void toHsv(const cv::Mat& frame, PixelFormat format, cv::Mat& hsv, cv::Mat& scratch) {
+void toHsv(const cv::Mat& frame, core::PixelFormat format, cv::Mat& hsv, cv::Mat& scratch) {
     requireFrame(frame, format);
-    if (format == PixelFormat::Bgr) {
+    if (format == core::PixelFormat::Bgr) {
         cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV);
         return;
     }

@@ -18,12 +18,12 @@ constexpr std::size_t kWords = (std::size_t(1) << 24) / 64;
 
 // A 256 x 256 image of the colours (c0, c1, c2) for every c1 (row) and c2 (column); c0 is
 // written by setChunk.
-cv::Mat colourChunk(PixelFormat format) {
-    cv::Mat chunk(256, 256, format == PixelFormat::Bgr ? CV_8UC3 : CV_8UC2);
+cv::Mat colourChunk(core::PixelFormat format) {
+    cv::Mat chunk(256, 256, format == core::PixelFormat::Bgr ? CV_8UC3 : CV_8UC2);
     for (int c1 = 0; c1 < 256; ++c1) {
         std::uint8_t* p = chunk.ptr<std::uint8_t>(c1);
         for (int c2 = 0; c2 < 256; ++c2) {
-            if (format == PixelFormat::Bgr) {
+            if (format == core::PixelFormat::Bgr) {
                 p[3 * c2 + 1] = std::uint8_t(c1);
                 p[3 * c2 + 2] = std::uint8_t(c2);
             } else { // Y0 U Y1 V: both pixels of a pair have this U (c0) and V (c1)
@@ -36,8 +36,8 @@ cv::Mat colourChunk(PixelFormat format) {
     return chunk;
 }
 
-void setChunk(cv::Mat& chunk, PixelFormat format, int c0) {
-    const bool bgr = format == PixelFormat::Bgr;
+void setChunk(cv::Mat& chunk, core::PixelFormat format, int c0) {
+    const bool bgr = format == core::PixelFormat::Bgr;
     const int first = bgr ? 0 : 1, step = bgr ? 3 : 4, count = bgr ? 256 : 128; // B, or U
     for (int c1 = 0; c1 < 256; ++c1) {
         std::uint8_t* p = chunk.ptr<std::uint8_t>(c1) + first;
@@ -53,7 +53,7 @@ ColourKey yuyvKey(const std::uint8_t* row, int x) {
 
 } // namespace
 
-RedTable::RedTable(PixelFormat format, const RedThreshold& red)
+RedTable::RedTable(core::PixelFormat format, const RedThreshold& red)
     : format_(format), red_(red), bits_(kWords) {
     fill();
 }
@@ -103,7 +103,7 @@ void RedTable::set(ColourKey key, bool red) {
         widen(key); // a cleared entry leaves the ranges wide enough
 }
 
-std::shared_ptr<const RedTable> RedTable::shared(PixelFormat format, const RedThreshold& red) {
+std::shared_ptr<const RedTable> RedTable::shared(core::PixelFormat format, const RedThreshold& red) {
     static std::mutex mutex;
     static std::vector<std::weak_ptr<const RedTable>> tables;
     std::lock_guard lock(mutex);
@@ -120,7 +120,7 @@ void RedTable::classifyRow(const std::uint8_t* row, int width, std::uint64_t* ou
     std::fill(out, out + (width + 63) / 64, 0);
     if (lo_[0] > hi_[0])
         return; // nothing is red
-    if (format_ == PixelFormat::Bgr)
+    if (format_ == core::PixelFormat::Bgr)
         classifyBgr(row, width, out);
     else
         classifyYuyv(row, width, out);

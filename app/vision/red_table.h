@@ -26,13 +26,13 @@ constexpr ColourKey colourKey(std::uint8_t c0, std::uint8_t c1, std::uint8_t c2)
 class RedTable {
 public:
     // Takes about a fifth of a second of one core (tests/bench/vision_bench).
-    RedTable(PixelFormat format, const RedThreshold& red);
+    RedTable(core::PixelFormat format, const RedThreshold& red);
 
     // The table for `format` and `red`, made on the first call and shared by every caller
     // while one of them holds it (the two cameras' detectors).
-    static std::shared_ptr<const RedTable> shared(PixelFormat format, const RedThreshold& red);
+    static std::shared_ptr<const RedTable> shared(core::PixelFormat format, const RedThreshold& red);
 
-    PixelFormat format() const { return format_; }
+    core::PixelFormat format() const { return format_; }
     const RedThreshold& threshold() const { return red_; }
     bool isRed(ColourKey key) const { return (bits_[key >> 6] >> (key & 63)) & 1; }
     // Changes one entry; for the tests that show a wrong entry is caught.
@@ -49,7 +49,7 @@ private:
     void classifyBgr(const std::uint8_t* row, int width, std::uint64_t* out) const;
     void classifyYuyv(const std::uint8_t* row, int width, std::uint64_t* out) const;
 
-    PixelFormat format_;
+    core::PixelFormat format_;
     RedThreshold red_;
     std::vector<std::uint64_t> bits_; // bit `key` of the 2^24
     // The range of each channel (c0, c1, c2) over the red colours: a pixel outside it is not

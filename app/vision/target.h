@@ -86,7 +86,7 @@ public:
     explicit TargetDetector(VisionSettings settings = {});
 
     // Throws std::invalid_argument when the frame does not match `format` (requireFrame).
-    Detection detect(const cv::Mat& frame, PixelFormat format = PixelFormat::Bgr);
+    Detection detect(const cv::Mat& frame, core::PixelFormat format = core::PixelFormat::Bgr);
 
     const VisionSettings& settings() const { return settings_; }
     // New settings; the red tables are made again when the thresholds change.
@@ -99,9 +99,9 @@ public:
     cv::Mat erodedMask() const { return eroded_.toMat(); } // what chooseTarget measured
 
 private:
-    const RedTable& table(PixelFormat format);
+    const RedTable& table(core::PixelFormat format);
     void classify(const cv::Mat& frame, const RedTable& table);
-    void fitEdge(Blob& blob, const cv::Mat& frame, PixelFormat format, int target);
+    void fitEdge(Blob& blob, const cv::Mat& frame, core::PixelFormat format, int target);
 
     VisionSettings settings_;
     std::shared_ptr<const RedTable> tables_[2]; // BGR, YUYV: made at the first frame of each

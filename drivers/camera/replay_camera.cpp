@@ -11,8 +11,6 @@
 
 namespace rangefinder::drivers {
 
-using Clock = std::chrono::steady_clock;
-
 ReplayCamera::ReplayCamera(ReplaySettings settings) : settings_(std::move(settings)) {}
 
 std::string ReplayCamera::name() const {
@@ -32,13 +30,13 @@ tl::expected<void, FrameError> ReplayCamera::open() {
             FrameError{FrameErrorKind::Failed, dataset->manifest.string() + ": no frames to play"});
     std::vector<cv::Mat> images;
     for (const DatasetRow& row : dataset->rows) {
-        auto image = loadImage(settings_.side == Side::Left ? dataset->leftPath(row)
-                                                            : dataset->rightPath(row));
+        auto image = loadImage(settings_.side == core::Side::Left ? dataset->leftPath(row)
+                                                                  : dataset->rightPath(row));
         if (!image)
             return tl::unexpected(FrameError{FrameErrorKind::Failed,
                                              dataset->manifest.string() + ":" +
                                                  std::to_string(row.line) + ": " + image.error()});
-        if (settings_.format == PixelFormat::Yuyv) {
+        if (settings_.format == core::PixelFormat::Yuyv) {
             if (image->cols % 2 != 0)
                 return tl::unexpected(FrameError{
                     FrameErrorKind::Failed, dataset->manifest.string() + ":" +
@@ -52,7 +50,7 @@ tl::expected<void, FrameError> ReplayCamera::open() {
     images_ = std::move(images);
     period_ =
         std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(1e9 / settings_.fps)));
-    start_ = Clock::now();
+    start_ = core::monotonicNow();
     sequence_ = 0;
     return {};
 }
@@ -66,8 +64,8 @@ tl::expected<Frame, FrameError> ReplayCamera::next(std::chrono::milliseconds tim
         return tl::unexpected(
             FrameError{FrameErrorKind::Failed, name() + ": not open (call open() first)"});
     if (settings_.paced) {
-        const auto now = Clock::now();
-        const auto due = start_ + sequence_ * period_;
+        const auto now = core::monotonicNow();
+        const core::Time due = frameTime();
         if (now >= due + period_) {
             // Behind by whole frames: those were "captured" while nobody was reading.
             const auto behind = static_cast<std::uint64_t>((now - due) / period_);
@@ -78,14 +76,14 @@ tl::expected<Frame, FrameError> ReplayCamera::next(std::chrono::milliseconds tim
             return tl::unexpected(
                 FrameError{FrameErrorKind::Timeout, name() + ": no frame within the timeout"});
         } else {
-            std::this_thread::sleep_until(due);
+            std::this_thread::sleep_for(due - now);
         }
     }
     Frame frame;
     // A copy: the caller may write into its frame without changing the next loop's.
     frame.image = images_[sequence_ % images_.size()].clone();
     frame.format = settings_.format;
-    frame.time = (start_ + sequence_ * period_).time_since_epoch();
+    frame.time = frameTime();
     frame.sequence = static_cast<std::uint32_t>(sequence_);
     ++sequence_;
     ++stats_.frames;

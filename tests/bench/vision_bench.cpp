@@ -23,7 +23,7 @@
 namespace rangefinder::bench {
 namespace {
 
-using vision::PixelFormat;
+using core::PixelFormat;
 
 const char* const kMethods[] = {"reference", "seed", "fused"};
 const char* const kFormats[] = {"bgr", "yuyv"};

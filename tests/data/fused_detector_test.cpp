@@ -21,7 +21,7 @@ std::filesystem::path dataDir(const std::string& name = {}) {
     return std::filesystem::path(RANGEFINDER_TEST_DATA_DIR) / name;
 }
 
-using vision::PixelFormat;
+using core::PixelFormat;
 using vision::VisionSettings;
 
 struct Frame {

@@ -4,7 +4,6 @@
 find_package(tl-expected REQUIRED)
 
 add_library(rig_v4l2 STATIC tools/v4l2_node.cpp)
-target_include_directories(rig_v4l2 PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rig_v4l2 PUBLIC rangefinder_sys tl::expected)
 
 # The feeder links no OpenCV (it starts in a fraction of a second in the guest); the
@@ -41,6 +40,14 @@ add_test(NAME system_rig
 set_tests_properties(system_rig PROPERTIES LABELS system TIMEOUT 300 RUN_SERIAL TRUE
                      FIXTURES_REQUIRED rig_artefacts)
 
+# The rig from a build folder under /tmp, where the guest mounts a tmpfs (tmp_build.sh: the
+# tools copied there, two self-checks, one boot of about 30 s).
+add_test(NAME system_rig_tmp_build
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tmp_build.sh --build-dir ${PROJECT_BINARY_DIR}
+                 --budget 110)
+set_tests_properties(system_rig_tmp_build PROPERTIES LABELS system TIMEOUT 120 RUN_SERIAL TRUE
+                     FIXTURES_REQUIRED rig_artefacts)
+
 # The power cut (power_cut.sh): rangefinderd soaking on an ext4 image, QEMU killed with SIGKILL
 # at a random moment after 4 boots' first commits, every committed id checked at the next boot
 # (about 110 s). Its negative control runs the daemon under eatmydata (no fsync): one cut must
@@ -56,3 +63,16 @@ add_test(NAME system_power_cut_catches_unsynced_commits
 set_tests_properties(system_power_cut_catches_unsynced_commits PROPERTIES
     LABELS "system;durability" TIMEOUT 150 RUN_SERIAL TRUE FIXTURES_REQUIRED rig_artefacts
     PASS_REGULAR_EXPRESSION "lost=[1-9]")
+
+# The arm64 guest (arm64/boot.sh, label system_arm64): Debian 12 arm64 booted with systemd
+# under TCG installs the arm64 package (tests/packaging's fixture deb_arm64, in deb/) and runs
+# its scenarios. The artefacts first (kernel, modules, initrd and image, cached under
+# /var/cache/rangefinder-ci: a fresh image is about 10 minutes), then one boot within --budget.
+set(arm64_boot ${CMAKE_CURRENT_SOURCE_DIR}/arm64/boot.sh --deb ${PROJECT_BINARY_DIR}/deb
+               --build-dir ${PROJECT_BINARY_DIR})
+add_test(NAME system_arm64_artefacts COMMAND ${arm64_boot} --prepare)
+set_tests_properties(system_arm64_artefacts PROPERTIES LABELS system_arm64 TIMEOUT 1800
+                     RUN_SERIAL TRUE FIXTURES_SETUP arm64_artefacts FIXTURES_REQUIRED deb_arm64)
+add_test(NAME system_arm64 COMMAND ${arm64_boot} --budget 960)
+set_tests_properties(system_arm64 PROPERTIES LABELS system_arm64 TIMEOUT 990 RUN_SERIAL TRUE
+                     FIXTURES_REQUIRED "deb_arm64;arm64_artefacts")

@@ -8,7 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 #include "drivers/camera/frame_convert.h"
 #include "drivers/camera/image_file.h"
 #include "drivers/camera/mjpeg_decoder.h"
@@ -18,6 +18,8 @@
 
 namespace rangefinder::drivers {
 namespace {
+
+using core::PixelFormat;
 
 using namespace std::chrono_literals;
 

@@ -3,7 +3,6 @@
 # OpenCV reference detector the fused one is held to.
 add_library(rangefinder_test_support synth.cpp temp_dir.cpp reference_detector.cpp
             detection_diff.cpp)
-target_include_directories(rangefinder_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_test_support PUBLIC rangefinder_vision
     rangefinder_frame_convert opencv_core opencv_imgproc)
 
@@ -11,5 +10,4 @@ target_link_libraries(rangefinder_test_support PUBLIC rangefinder_vision
 # imgcodecs (with its ~140 libraries every test process would start slower).
 find_package(ZLIB REQUIRED)
 add_library(rangefinder_test_images image_bytes.cpp)
-target_include_directories(rangefinder_test_images PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_test_images PUBLIC opencv_core PRIVATE opencv_imgcodecs ZLIB::ZLIB)

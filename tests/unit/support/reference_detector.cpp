@@ -48,7 +48,7 @@ void ReferenceDetector::Labels::draw(int index, cv::Rect roi, cv::Mat& mask) con
     cv::compare(labels(roi), index + 1, mask, cv::CMP_EQ);
 }
 
-vision::Detection ReferenceDetector::detect(const cv::Mat& frame, vision::PixelFormat format) {
+vision::Detection ReferenceDetector::detect(const cv::Mat& frame, core::PixelFormat format) {
     vision::toHsv(frame, format, hsv_, bgr_);
     vision::redMask(hsv_, settings_.red, mask_, scratch_);
     erodeMask(mask_, settings_.erodeIterations, settings_.erodeKernelSize, eroded_);
@@ -65,7 +65,7 @@ vision::Detection ReferenceDetector::detect(const cv::Mat& frame, vision::PixelF
     vision::Choice choice =
         vision::chooseTarget(components_, labels_, frame.size(), settings_, choiceBuffers_);
     if (settings_.subpixelEdge && choice.detection.status == vision::TargetStatus::Ok) {
-        const cv::Mat& bgr = format == vision::PixelFormat::Bgr ? frame : bgr_;
+        const cv::Mat& bgr = format == core::PixelFormat::Bgr ? frame : bgr_;
         const cv::Rect region = vision::edgeRegion(
             choice.detection.blob->box,
             vision::erosionRadius(settings_.erodeIterations, settings_.erodeKernelSize),

@@ -21,7 +21,7 @@ public:
     explicit ReferenceDetector(vision::VisionSettings settings = {});
 
     vision::Detection detect(const cv::Mat& frame,
-                             vision::PixelFormat format = vision::PixelFormat::Bgr);
+                             core::PixelFormat format = core::PixelFormat::Bgr);
 
     const cv::Mat& redMask() const { return mask_; }
     const cv::Mat& erodedMask() const { return eroded_; }

@@ -57,6 +57,8 @@ void* memalign(std::size_t alignment, std::size_t n) {
 namespace rangefinder::vision {
 namespace {
 
+using core::PixelFormat;
+
 // Allocations of one detect(), after a first frame has sized the buffers.
 long allocationsOfDetect(const cv::Mat& frame, PixelFormat format, const VisionSettings& s = {}) {
     TargetDetector detector(s);

@@ -16,6 +16,8 @@
 namespace rangefinder::vision {
 namespace {
 
+using core::PixelFormat;
+
 // RANGEFINDER_PROPERTY_FRAMES frames in all (default 10000; 400 in the sanitizer build, whose
 // Debug code is many times slower), in kShards tests that ctest runs side by side; every
 // kGroup frames share one set of colour thresholds (a table costs a fifth of a second).

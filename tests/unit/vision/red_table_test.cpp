@@ -10,6 +10,8 @@
 namespace rangefinder::vision {
 namespace {
 
+using core::PixelFormat;
+
 // All 2^24 colours of `format` in a 4096 x 4096 frame, in a shuffled order unlike the
 // table's own layout: pixel i has colour key order[i].
 cv::Mat everyColour(PixelFormat format, std::vector<ColourKey>& order) {
