@@ -51,7 +51,8 @@ void TargetDetector::classify(const cv::Mat& frame, const RedTable& table) {
         table.classifyRow(frame.ptr<std::uint8_t>(y), frame.cols, mask_.row(y));
 }
 
-void TargetDetector::fitEdge(Blob& blob, const cv::Mat& frame, core::PixelFormat format, int target) {
+void TargetDetector::fitEdge(Blob& blob, const cv::Mat& frame, core::PixelFormat format,
+                             int target) {
     const cv::Rect region =
         edgeRegion(blob.box, erosionRadius(settings_.erodeIterations, settings_.erodeKernelSize),
                    frame.size());

@@ -103,7 +103,8 @@ void RedTable::set(ColourKey key, bool red) {
         widen(key); // a cleared entry leaves the ranges wide enough
 }
 
-std::shared_ptr<const RedTable> RedTable::shared(core::PixelFormat format, const RedThreshold& red) {
+std::shared_ptr<const RedTable> RedTable::shared(core::PixelFormat format,
+                                                 const RedThreshold& red) {
     static std::mutex mutex;
     static std::vector<std::weak_ptr<const RedTable>> tables;
     std::lock_guard lock(mutex);

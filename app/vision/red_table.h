@@ -30,7 +30,8 @@ public:
 
     // The table for `format` and `red`, made on the first call and shared by every caller
     // while one of them holds it (the two cameras' detectors).
-    static std::shared_ptr<const RedTable> shared(core::PixelFormat format, const RedThreshold& red);
+    static std::shared_ptr<const RedTable> shared(core::PixelFormat format,
+                                                  const RedThreshold& red);
 
     core::PixelFormat format() const { return format_; }
     const RedThreshold& threshold() const { return red_; }

@@ -38,11 +38,11 @@ tl::expected<void, FrameError> ReplayCamera::open() {
                                                  std::to_string(row.line) + ": " + image.error()});
         if (settings_.format == core::PixelFormat::Yuyv) {
             if (image->cols % 2 != 0)
-                return tl::unexpected(FrameError{
-                    FrameErrorKind::Failed, dataset->manifest.string() + ":" +
-                                                std::to_string(row.line) + ": the image is " +
-                                                std::to_string(image->cols) +
-                                                " pixels wide; YUYV needs an even width"});
+                return tl::unexpected(FrameError{FrameErrorKind::Failed,
+                                                 dataset->manifest.string() + ":" +
+                                                     std::to_string(row.line) + ": the image is " +
+                                                     std::to_string(image->cols) +
+                                                     " pixels wide; YUYV needs an even width"});
             *image = toYuyv(*image);
         }
         images.push_back(std::move(*image));

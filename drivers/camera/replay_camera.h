@@ -33,8 +33,9 @@ public:
     // error naming the manifest line), so playing never stalls on the disk.
     tl::expected<void, FrameError> open() override;
     void close() override;
-    // The frames of the dataset in manifest order, in the settings' format, looping; time = CLOCK_MONOTONIC of the
-    // frame's slot (open time + sequence / fps), sequence counting up across loops.
+    // The dataset's frames in manifest order, in the settings' format, looping; time =
+    // CLOCK_MONOTONIC of the frame's slot (open time + sequence / fps), sequence counting up
+    // across loops.
     tl::expected<Frame, FrameError> next(std::chrono::milliseconds timeout) override;
     bool streaming() const override { return !images_.empty(); }
     FrameStats stats() const override { return stats_; }
