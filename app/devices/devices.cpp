@@ -27,6 +27,8 @@ makeCamera(const config::CameraSettings& c, core::Side side) {
         s.dataset = c.dataset;
         s.side = side;
         s.fps = c.fps > 0 ? c.fps : 30;
+        s.format = c.format == config::PixelEncoding::Yuyv ? core::PixelFormat::Yuyv
+                                                           : core::PixelFormat::Bgr;
         return std::make_unique<drivers::ReplayCamera>(s);
     }
     case config::CameraSource::Libcamera: {

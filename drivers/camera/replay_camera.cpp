@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "drivers/camera/dataset.h"
+#include "drivers/camera/frame_convert.h"
 #include "drivers/camera/image_file.h"
 
 namespace rangefinder::drivers {
@@ -35,6 +36,15 @@ tl::expected<void, FrameError> ReplayCamera::open() {
             return tl::unexpected(FrameError{FrameErrorKind::Failed,
                                              dataset->manifest.string() + ":" +
                                                  std::to_string(row.line) + ": " + image.error()});
+        if (settings_.format == core::PixelFormat::Yuyv) {
+            if (image->cols % 2 != 0)
+                return tl::unexpected(FrameError{FrameErrorKind::Failed,
+                                                 dataset->manifest.string() + ":" +
+                                                     std::to_string(row.line) + ": the image is " +
+                                                     std::to_string(image->cols) +
+                                                     " pixels wide; YUYV needs an even width"});
+            *image = toYuyv(*image);
+        }
         images.push_back(std::move(*image));
     }
     images_ = std::move(images);
@@ -72,7 +82,7 @@ tl::expected<Frame, FrameError> ReplayCamera::next(std::chrono::milliseconds tim
     Frame frame;
     // A copy: the caller may write into its frame without changing the next loop's.
     frame.image = images_[sequence_ % images_.size()].clone();
-    frame.format = core::PixelFormat::Bgr;
+    frame.format = settings_.format;
     frame.time = frameTime();
     frame.sequence = static_cast<std::uint32_t>(sequence_);
     ++sequence_;

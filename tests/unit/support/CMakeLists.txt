@@ -1,7 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
-# Shared test helpers: synthetic camera frames drawn in the tests, temporary folders.
-add_library(rangefinder_test_support synth.cpp temp_dir.cpp)
-target_link_libraries(rangefinder_test_support PUBLIC opencv_core opencv_imgproc)
+# Shared test helpers: synthetic camera frames drawn in the tests, temporary folders, the
+# OpenCV reference detector the fused one is held to.
+add_library(rangefinder_test_support synth.cpp temp_dir.cpp reference_detector.cpp
+            detection_diff.cpp)
+target_link_libraries(rangefinder_test_support PUBLIC rangefinder_vision
+    rangefinder_frame_convert opencv_core opencv_imgproc)
 
 # Encoded images and hostile edits of them. Apart, so that only the tests using it load
 # imgcodecs (with its ~140 libraries every test process would start slower).
