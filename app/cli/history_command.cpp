@@ -9,6 +9,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
 #include "app/history/history.h"
+#include "app/history/history_json.h"
 #include "app/history/timestamp.h"
 
 namespace rangefinder::cli {
@@ -51,36 +52,11 @@ std::string fixedOrDash(const std::optional<double>& x, int decimals) {
     return buf;
 }
 
-Json optionalJson(const std::optional<double>& x) {
-    return x ? Json(*x) : Json(nullptr);
-}
-
-Json sideJson(const history::SideRecord& side) {
-    Json j;
-    j["area"] = optionalJson(side.area);
-    j["cx"] = optionalJson(side.cx);
-    j["cy"] = optionalJson(side.cy);
-    return j;
-}
-
-Json entryJson(const history::HistoryEntry& e) {
-    const history::HistoryRecord& r = e.record;
-    Json j;
-    j["id"] = e.id;
-    j["time"] = e.timeUtc;
-    j["unix_ms"] = r.unixMs;
-    j["status"] = r.status;
-    j["distance_cm"] = optionalJson(r.distanceCm);
-    j["stddev_cm"] = optionalJson(r.stddevCm);
-    j["stderr_cm"] = optionalJson(r.stderrCm);
-    j["pairs"] = r.pairs;
-    j["measured"] = r.measured;
-    j["left"] = sideJson(r.left);
-    j["right"] = sideJson(r.right);
-    j["model"] = r.model;
-    j["latency_ms"] = optionalJson(r.latencyMs);
-    j["skew_ms"] = optionalJson(r.skewMs);
-    j["config_sha256"] = e.configSha256;
+// The row and whether the broker has it: "sent" and "sent_unix_ms" (null until then).
+Json sentEntryJson(const history::HistoryEntry& e) {
+    Json j = history::entryJson(e);
+    j["sent"] = e.publishedUnixMs.has_value();
+    j["sent_unix_ms"] = e.publishedUnixMs ? Json(*e.publishedUnixMs) : Json(nullptr);
     return j;
 }
 
@@ -100,7 +76,7 @@ std::string csvField(const std::string& s) {
 void writeCsv(std::ostream& out, const std::vector<history::HistoryEntry>& entries) {
     out << "id,time,unix_ms,status,distance_cm,stddev_cm,stderr_cm,pairs,measured,left_area,"
            "left_cx,left_cy,right_area,right_cx,right_cy,model,latency_ms,skew_ms,"
-           "config_sha256\n";
+           "config_sha256,sent_unix_ms\n";
     for (const auto& e : entries) {
         const history::HistoryRecord& r = e.record;
         const std::string fields[] = {std::to_string(e.id),
@@ -121,7 +97,9 @@ void writeCsv(std::ostream& out, const std::vector<history::HistoryEntry>& entri
                                       r.model,
                                       number(r.latencyMs),
                                       number(r.skewMs),
-                                      e.configSha256};
+                                      e.configSha256,
+                                      e.publishedUnixMs ? std::to_string(*e.publishedUnixMs)
+                                                        : std::string()};
         for (std::size_t i = 0; i < std::size(fields); ++i)
             out << (i ? "," : "") << csvField(fields[i]);
         out << "\n";
@@ -130,9 +108,10 @@ void writeCsv(std::ostream& out, const std::vector<history::HistoryEntry>& entri
 
 void writeText(std::ostream& out, const std::vector<history::HistoryEntry>& entries) {
     char line[256];
-    std::snprintf(line, sizeof line, "%6s  %-24s  %-14s  %9s  %6s  %5s  %9s  %9s  %-12s  %7s  %s\n",
-                  "id", "time (UTC)", "status", "distance", "+-", "pairs", "left px", "right px",
-                  "model", "latency", "config");
+    std::snprintf(line, sizeof line,
+                  "%6s  %-24s  %-14s  %9s  %6s  %5s  %9s  %9s  %-12s  %7s  %-8s  %s\n", "id",
+                  "time (UTC)", "status", "distance", "+-", "pairs", "left px", "right px", "model",
+                  "latency", "config", "sent");
     out << line;
     for (const auto& e : entries) {
         const history::HistoryRecord& r = e.record;
@@ -140,11 +119,12 @@ void writeText(std::ostream& out, const std::vector<history::HistoryEntry>& entr
         const std::string pairs = std::to_string(r.measured) + "/" + std::to_string(r.pairs);
         const std::string latency = r.latencyMs ? fixedOrDash(r.latencyMs, 0) + " ms" : "-";
         std::snprintf(line, sizeof line,
-                      "%6lld  %-24s  %-14s  %9s  %6s  %5s  %9s  %9s  %-12s  %7s  %.8s\n",
+                      "%6lld  %-24s  %-14s  %9s  %6s  %5s  %9s  %9s  %-12s  %7s  %-8.8s  %s\n",
                       static_cast<long long>(e.id), e.timeUtc.c_str(), r.status.c_str(),
                       distance.c_str(), fixedOrDash(r.stderrCm, 2).c_str(), pairs.c_str(),
                       fixedOrDash(r.left.area, 0).c_str(), fixedOrDash(r.right.area, 0).c_str(),
-                      r.model.c_str(), latency.c_str(), e.configSha256.c_str());
+                      r.model.c_str(), latency.c_str(), e.configSha256.c_str(),
+                      e.publishedUnixMs ? "yes" : "no");
         out << line;
     }
 }
@@ -191,7 +171,7 @@ int showHistory(const HistoryCommandOptions& opt, Streams io) {
     }
     if (opt.json) {
         for (const auto& e : *entries)
-            io.out << entryJson(e).dump() << "\n";
+            io.out << sentEntryJson(e).dump() << "\n";
     } else if (opt.csv) {
         writeCsv(io.out, *entries);
     } else if (entries->empty()) {

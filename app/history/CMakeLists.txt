@@ -4,6 +4,8 @@ find_package(SQLite3 3.40 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 
-add_library(rangefinder_history history.cpp history_error.cpp timestamp.cpp sha256.cpp backlog.cpp)
+add_library(rangefinder_history history.cpp history_error.cpp timestamp.cpp sha256.cpp backlog.cpp
+            history_json.cpp)
 target_include_directories(rangefinder_history PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rangefinder_history PUBLIC SQLite::SQLite3 PRIVATE PkgConfig::NETTLE)
+target_link_libraries(rangefinder_history PUBLIC SQLite::SQLite3 nlohmann_json::nlohmann_json
+                      PRIVATE PkgConfig::NETTLE)

@@ -2,6 +2,7 @@
 // The SQLite history store: connection setup, schema migrations, append and queries.
 #include "app/history/history.h"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -53,13 +54,21 @@ CREATE TABLE readings (
 );
 CREATE INDEX readings_by_time ON readings(unix_ms);
 )sql",
+    // The outbox: NULL until the broker acknowledged the reading (telemetry). Readings stored
+    // before this version are not sent yet either. The partial index keeps the outbox query
+    // and its count cheap however long the history grows.
+    R"sql(
+ALTER TABLE readings ADD COLUMN published_unix_ms INTEGER;
+CREATE INDEX readings_unpublished ON readings(id) WHERE published_unix_ms IS NULL;
+)sql",
 };
 
+// Followed by the published column (or NULL before schema version 2) and kSelectFrom.
 constexpr const char* kSelectEntry =
     "SELECT r.id, r.time_utc, c.sha256, r.unix_ms, r.status, r.distance_cm, r.stddev_cm,"
     " r.stderr_cm, r.pairs, r.measured, r.left_area, r.left_cx, r.left_cy, r.right_area,"
-    " r.right_cx, r.right_cy, r.model, r.latency_ms, r.skew_ms, c.text"
-    " FROM readings r JOIN configs c ON c.id = r.config_id ";
+    " r.right_cx, r.right_cy, r.model, r.latency_ms, r.skew_ms, c.text, ";
+constexpr const char* kSelectFrom = " FROM readings r JOIN configs c ON c.id = r.config_id ";
 
 const char* codeName(int code) {
     switch (code & 0xff) {
@@ -149,6 +158,8 @@ HistoryEntry entryOfRow(sqlite3_stmt* s) {
     r.latencyMs = columnReal(s, 17);
     r.skewMs = columnReal(s, 18);
     r.config = columnText(s, 19);
+    if (sqlite3_column_type(s, 20) != SQLITE_NULL)
+        e.publishedUnixMs = sqlite3_column_int64(s, 20);
     return e;
 }
 
@@ -288,11 +299,11 @@ tl::expected<void, HistoryError> History::configure(const HistoryOptions& option
     if (schemaVersion_ == 0)
         return tl::unexpected(makeError(HistoryError::Kind::Schema, path_,
                                         "not a rangefinder history (no schema yet)"));
-    if (schemaVersion_ != kSchemaVersion)
-        return tl::unexpected(makeError(HistoryError::Kind::Schema, path_,
-                                        "schema version " + std::to_string(schemaVersion_) +
-                                            ", this build reads " + std::to_string(kSchemaVersion) +
-                                            " (open it once read-write to migrate)"));
+    if (schemaVersion_ < kOldestReadableVersion || schemaVersion_ > kSchemaVersion)
+        return tl::unexpected(makeError(
+            HistoryError::Kind::Schema, path_,
+            "schema version " + std::to_string(schemaVersion_) + ", this build reads " +
+                std::to_string(kOldestReadableVersion) + " to " + std::to_string(kSchemaVersion)));
     return {};
 }
 
@@ -430,10 +441,16 @@ tl::expected<std::vector<HistoryEntry>, HistoryError> History::select(sqlite3_st
     }
 }
 
+std::string History::selectEntry() const {
+    // A version 1 history (read-only, not migrated) has no outbox column: nothing was sent.
+    return std::string(kSelectEntry) + (schemaVersion_ >= 2 ? "r.published_unix_ms" : "NULL") +
+           kSelectFrom;
+}
+
 tl::expected<std::vector<HistoryEntry>, HistoryError>
 History::list(std::optional<std::int64_t> sinceUnixMs, std::size_t limit) const {
-    const std::string sql = std::string(kSelectEntry) +
-                            "WHERE r.unix_ms >= ?1 ORDER BY r.unix_ms DESC, r.id DESC LIMIT ?2";
+    const std::string sql =
+        selectEntry() + "WHERE r.unix_ms >= ?1 ORDER BY r.unix_ms DESC, r.id DESC LIMIT ?2";
     auto stmt = prepare(sql.c_str());
     if (!stmt)
         return tl::unexpected(stmt.error());
@@ -446,7 +463,7 @@ History::list(std::optional<std::int64_t> sinceUnixMs, std::size_t limit) const 
 }
 
 tl::expected<std::optional<HistoryEntry>, HistoryError> History::find(std::int64_t id) const {
-    const std::string sql = std::string(kSelectEntry) + "WHERE r.id = ?1";
+    const std::string sql = selectEntry() + "WHERE r.id = ?1";
     auto stmt = prepare(sql.c_str());
     if (!stmt)
         return tl::unexpected(stmt.error());
@@ -467,6 +484,63 @@ tl::expected<std::int64_t, HistoryError> History::count() const {
     if (rc != SQLITE_ROW)
         return tl::unexpected(error(rc, "cannot count the readings"));
     return sqlite3_column_int64(stmt->get(), 0);
+}
+
+tl::expected<std::vector<HistoryEntry>, HistoryError>
+History::unpublished(std::int64_t afterId, std::size_t limit) const {
+    const std::string sql =
+        selectEntry() + "WHERE r.published_unix_ms IS NULL AND r.id > ?1 ORDER BY r.id LIMIT ?2";
+    auto stmt = prepare(sql.c_str());
+    if (!stmt)
+        return tl::unexpected(stmt.error());
+    sqlite3_bind_int64(stmt->get(), 1, afterId);
+    sqlite3_bind_int64(stmt->get(), 2,
+                       static_cast<std::int64_t>(
+                           std::min<std::size_t>(limit, std::numeric_limits<std::int32_t>::max())));
+    return select(stmt->get());
+}
+
+tl::expected<std::int64_t, HistoryError> History::unpublishedCount() const {
+    auto stmt = prepare("SELECT count(*) FROM readings WHERE published_unix_ms IS NULL");
+    if (!stmt)
+        return tl::unexpected(stmt.error());
+    const int rc = sqlite3_step(stmt->get());
+    if (rc != SQLITE_ROW)
+        return tl::unexpected(error(rc, "cannot count the unsent readings"));
+    return sqlite3_column_int64(stmt->get(), 0);
+}
+
+tl::expected<std::int64_t, HistoryError>
+History::markPublished(const std::vector<std::int64_t>& ids, std::int64_t unixMs) {
+    if (ids.empty())
+        return 0;
+    auto stmt = prepare("UPDATE readings SET published_unix_ms = ?2"
+                        " WHERE id = ?1 AND published_unix_ms IS NULL");
+    if (!stmt)
+        return tl::unexpected(stmt.error());
+    if (auto begun = exec("BEGIN IMMEDIATE", "cannot start marking readings sent"); !begun)
+        return tl::unexpected(begun.error());
+    std::int64_t marked = 0;
+    tl::expected<std::int64_t, HistoryError> result = 0;
+    for (const std::int64_t id : ids) {
+        StmtReset reset(stmt->get());
+        sqlite3_bind_int64(stmt->get(), 1, id);
+        sqlite3_bind_int64(stmt->get(), 2, unixMs);
+        if (const int rc = sqlite3_step(stmt->get()); rc != SQLITE_DONE) {
+            result = tl::unexpected(error(rc, "cannot mark a reading sent"));
+            break;
+        }
+        marked += sqlite3_changes(db_.get());
+    }
+    if (result) {
+        const int rc = sqlite3_exec(db_.get(), "COMMIT", nullptr, nullptr, nullptr);
+        if (rc == SQLITE_OK)
+            return marked;
+        result = tl::unexpected(error(rc, "cannot commit the sent marks"));
+    }
+    if (!sqlite3_get_autocommit(db_.get()))
+        sqlite3_exec(db_.get(), "ROLLBACK", nullptr, nullptr, nullptr);
+    return result;
 }
 
 tl::expected<void, HistoryError> History::integrityCheck() const {

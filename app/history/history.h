@@ -22,7 +22,10 @@ inline constexpr const char* kDefaultPath = "/var/lib/rangefinder/history.db";
 std::filesystem::path defaultPath();
 
 // The schema version this build writes (PRAGMA user_version).
-inline constexpr int kSchemaVersion = 1;
+// Version 2 added the outbox marking (readings.published_unix_ms).
+inline constexpr int kSchemaVersion = 2;
+// The oldest version openReadOnly still reads (its readings show as not sent).
+inline constexpr int kOldestReadableVersion = 1;
 
 struct HistoryOptions {
     int busyTimeoutMs = 5000;
@@ -61,6 +64,16 @@ public:
 
     tl::expected<std::int64_t, HistoryError> count() const;
 
+    // The outbox: readings the broker has not acknowledged, oldest (lowest id) first, with
+    // ids above `afterId`, at most `limit`.
+    tl::expected<std::vector<HistoryEntry>, HistoryError> unpublished(std::int64_t afterId,
+                                                                      std::size_t limit) const;
+    tl::expected<std::int64_t, HistoryError> unpublishedCount() const;
+    // Marks these readings published at `unixMs`, in one durable transaction; how many were
+    // marked (an id marked already, or unknown, is left as it is).
+    tl::expected<std::int64_t, HistoryError> markPublished(const std::vector<std::int64_t>& ids,
+                                                           std::int64_t unixMs);
+
     // PRAGMA integrity_check; Kind::Corrupt with its first findings when it is not "ok".
     tl::expected<void, HistoryError> integrityCheck() const;
 
@@ -80,6 +93,7 @@ private:
     tl::expected<void, HistoryError> migrate();
     tl::expected<std::int64_t, HistoryError> insert(const HistoryRecord& record);
     tl::expected<std::vector<HistoryEntry>, HistoryError> select(sqlite3_stmt* stmt) const;
+    std::string selectEntry() const;
 
     std::filesystem::path path_;
     DbHandle db_; // declared before the statements: they are finalized first

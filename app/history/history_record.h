@@ -36,6 +36,8 @@ struct HistoryEntry {
     std::string timeUtc;      // 2026-12-14T10:00:00.123Z
     std::string configSha256; // lowercase hex
     HistoryRecord record;
+    // When the broker acknowledged it (MQTT PUBACK), ms since the epoch; nullopt: not sent.
+    std::optional<std::int64_t> publishedUnixMs;
 };
 
 } // namespace rangefinder::history

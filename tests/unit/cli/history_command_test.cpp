@@ -83,6 +83,31 @@ TEST_F(HistoryCommand, PrintsOneJsonObjectPerReadingWithEveryField) {
     EXPECT_EQ(j["latency_ms"], 42.5);
     EXPECT_EQ(j["skew_ms"], 3.25);
     EXPECT_EQ(j["config_sha256"].get<std::string>().size(), 64u);
+    EXPECT_EQ(j["sent"], false);
+    EXPECT_TRUE(j["sent_unix_ms"].is_null());
+}
+
+TEST_F(HistoryCommand, ShowsWhichReadingsTheBrokerHas) {
+    store({3, 2, 1});
+    {
+        auto h = history::History::open(db_);
+        ASSERT_TRUE(h);
+        ASSERT_EQ(h->markPublished({2}, now_), 1);
+    }
+    const auto objects = jsonLines(history({"--json"}).out);
+    ASSERT_EQ(objects.size(), 3u);
+    EXPECT_EQ(objects[1]["id"], 2);
+    EXPECT_EQ(objects[1]["sent"], true);
+    EXPECT_EQ(objects[1]["sent_unix_ms"], now_);
+    EXPECT_EQ(objects[0]["sent"], false);
+    const auto rows = splitLines(history({}).out);
+    ASSERT_EQ(rows.size(), 4u);
+    EXPECT_THAT(rows[0], ::testing::EndsWith("sent"));
+    EXPECT_THAT(rows[1], ::testing::EndsWith("  no"));
+    EXPECT_THAT(rows[2], ::testing::EndsWith("  yes"));
+    const auto csv = splitLines(history({"--csv"}).out);
+    EXPECT_THAT(csv[2], ::testing::EndsWith("," + std::to_string(now_)));
+    EXPECT_THAT(csv[1], ::testing::EndsWith(","));
 }
 
 TEST_F(HistoryCommand, WritesNullsAsJsonNullAndEmptyCsvFields) {
@@ -115,7 +140,7 @@ TEST_F(HistoryCommand, WritesCsvWithAHeader) {
     ASSERT_EQ(rows.size(), 3u);
     EXPECT_EQ(rows[0], "id,time,unix_ms,status,distance_cm,stddev_cm,stderr_cm,pairs,measured,"
                        "left_area,left_cx,left_cy,right_area,right_cx,right_cy,model,latency_ms,"
-                       "skew_ms,config_sha256");
+                       "skew_ms,config_sha256,sent_unix_ms");
     EXPECT_THAT(rows[1], StartsWith("2," + history::formatUtc(now_ - kMinute) + "," +
                                     std::to_string(now_ - kMinute) +
                                     ",ok,31,0.4,0.125,10,9,13466,320.5,240.25,13380.5,301,241,"

@@ -464,6 +464,103 @@ TEST_F(AHistory, SaysAMissingFileOrFolderIsMissing) {
     EXPECT_EQ(writer.error().kind, Kind::Missing);
 }
 
+// ---- the outbox (schema version 2) ----------------------------------------------------
+
+// A history as the build before the outbox wrote it: schema version 1, two readings.
+void writeVersion1History(const std::filesystem::path& path) {
+    RawDb db(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+    ASSERT_EQ(db.exec(R"sql(
+PRAGMA journal_mode=WAL;
+CREATE TABLE configs (id INTEGER PRIMARY KEY, sha256 TEXT NOT NULL UNIQUE
+    CHECK (length(sha256) = 64), text TEXT NOT NULL);
+CREATE TABLE readings (id INTEGER PRIMARY KEY AUTOINCREMENT, time_utc TEXT NOT NULL,
+    unix_ms INTEGER NOT NULL, status TEXT NOT NULL CHECK (status <> ''), distance_cm REAL,
+    stddev_cm REAL, stderr_cm REAL, pairs INTEGER NOT NULL CHECK (pairs >= 0),
+    measured INTEGER NOT NULL CHECK (measured >= 0 AND measured <= pairs), left_area REAL,
+    left_cx REAL, left_cy REAL, right_area REAL, right_cx REAL, right_cy REAL,
+    model TEXT NOT NULL, latency_ms REAL, skew_ms REAL,
+    config_id INTEGER NOT NULL REFERENCES configs(id));
+CREATE INDEX readings_by_time ON readings(unix_ms);
+INSERT INTO configs VALUES (1, printf('%064d', 0), 'old');
+INSERT INTO readings(time_utc, unix_ms, status, distance_cm, pairs, measured, model, config_id)
+    VALUES ('2026-12-14T10:00:00.000Z', 1797242400000, 'ok', 30.5, 10, 10, 'area_cubic', 1),
+           ('2026-12-14T10:00:01.000Z', 1797242401000, 'no_target', NULL, 10, 0, 'area_cubic', 1);
+PRAGMA user_version=1;
+PRAGMA application_id=1380337713;
+)sql"),
+              SQLITE_OK);
+}
+
+TEST_F(AHistory, ReadsAVersion1HistoryReadOnlyWithEveryReadingNotSent) {
+    writeVersion1History(path_);
+    auto h = History::openReadOnly(path_);
+    ASSERT_TRUE(h) << h.error().message;
+    EXPECT_EQ(h->schemaVersion(), 1);
+    const auto rows = h->list(std::nullopt, 10).value();
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[1].record.distanceCm, 30.5);
+    EXPECT_FALSE(rows[0].publishedUnixMs);
+    EXPECT_FALSE(rows[1].publishedUnixMs);
+    EXPECT_EQ(RawDb(path_).integer("PRAGMA user_version"), 1) << "a reader must not migrate";
+}
+
+TEST_F(AHistory, MigratesAVersion1HistoryKeepingItsReadingsAsTheOutbox) {
+    writeVersion1History(path_);
+    History h = openStore();
+    EXPECT_EQ(h.schemaVersion(), 2);
+    EXPECT_EQ(RawDb(path_).integer("PRAGMA user_version"), 2);
+    EXPECT_EQ(h.count().value(), 2);
+    EXPECT_EQ(h.unpublishedCount().value(), 2);
+    const auto waiting = h.unpublished(0, 10).value();
+    ASSERT_EQ(waiting.size(), 2u);
+    EXPECT_EQ(waiting[0].id, 1);
+    EXPECT_EQ(waiting[0].record.distanceCm, 30.5);
+    EXPECT_EQ(append(h, reading(k10am + 5000)), 3);
+    EXPECT_TRUE(h.integrityCheck());
+}
+
+TEST_F(AHistory, GivesTheUnsentReadingsOldestFirstAfterAnId) {
+    History h = openStore();
+    for (int i = 0; i < 5; ++i)
+        append(h, reading(k10am + (5 - i) * 1000)); // ids 1..5, times going backwards
+    const auto waiting = h.unpublished(2, 2).value();
+    std::vector<std::int64_t> ids;
+    for (const HistoryEntry& e : waiting)
+        ids.push_back(e.id);
+    EXPECT_EQ(ids, (std::vector<std::int64_t>{3, 4}));
+    EXPECT_EQ(h.unpublished(5, 10).value().size(), 0u);
+}
+
+TEST_F(AHistory, MarksReadingsSentDurablyAndLeavesThemOutOfTheOutbox) {
+    {
+        History h = openStore();
+        for (int i = 0; i < 4; ++i)
+            append(h, reading(k10am + i));
+        EXPECT_EQ(h.markPublished({1, 3, 99}, k10am + 777).value(), 2);
+        EXPECT_EQ(h.markPublished({3}, k10am + 888).value(), 0) << "marked once, kept";
+    }
+    auto reader = History::openReadOnly(path_);
+    ASSERT_TRUE(reader) << reader.error().message;
+    EXPECT_EQ(reader->unpublishedCount().value(), 2);
+    const auto waiting = reader->unpublished(0, 10).value();
+    std::vector<std::int64_t> ids;
+    for (const HistoryEntry& e : waiting)
+        ids.push_back(e.id);
+    EXPECT_EQ(ids, (std::vector<std::int64_t>{2, 4}));
+    EXPECT_EQ(reader->find(3).value()->publishedUnixMs, k10am + 777);
+    EXPECT_FALSE(reader->find(2).value()->publishedUnixMs);
+}
+
+TEST_F(AHistory, MarksThroughASecondConnectionWhileTheFirstAppends) {
+    History writer = openStore();
+    History marker = openStore();
+    for (int i = 0; i < 20; ++i) {
+        const std::int64_t id = append(writer, reading(k10am + i));
+        ASSERT_EQ(marker.markPublished({id}, k10am + i).value(), 1);
+    }
+    EXPECT_EQ(writer.unpublishedCount().value(), 0);
+}
+
 // ---- where it lives --------------------------------------------------------------------
 
 TEST(TheDefaultHistoryPath, FollowsSystemdsStateDirectory) {
