@@ -45,7 +45,7 @@ find_package(tl-expected 1.0 REQUIRED)
 # Each folder is one library (or program) with its own CMakeLists.txt; a folder that does
 # not exist yet is simply not built.
 set(RANGEFINDER_FOLDERS
-    app/version app/log app/vision app/ranging app/config app/history app/appliance
+    app/version app/log app/vision app/ranging app/history app/telemetry app/config app/appliance
     ui drivers/sys drivers/camera drivers/gpio drivers/lcd
     app/cli app/daemon systemd enclosure_cad)
 foreach(folder IN LISTS RANGEFINDER_FOLDERS)

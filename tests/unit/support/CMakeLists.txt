@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # Shared test helpers: synthetic camera frames drawn in the tests, temporary folders.
-add_library(rangefinder_test_support synth.cpp temp_dir.cpp)
+add_library(rangefinder_test_support synth.cpp temp_dir.cpp child_process.cpp)
 target_include_directories(rangefinder_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_test_support PUBLIC opencv_core opencv_imgproc)
 
