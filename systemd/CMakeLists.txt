@@ -37,4 +37,12 @@ if(BUILD_TESTING)
                  ${CMAKE_CURRENT_BINARY_DIR}/check/rangefinderd.service)
         set_tests_properties(systemd_unit_verifies PROPERTIES LABELS unit)
     endif()
+    # With MQTT on: the drop-in `rangefinder config --mqtt-unit` writes, exposure at most 1.5.
+    if(TARGET rangefinder)
+        add_test(NAME systemd_unit_with_mqtt_exposure_at_most_1_5
+                 COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/check_mqtt_unit.sh
+                         $<TARGET_FILE:rangefinder>
+                         ${CMAKE_CURRENT_BINARY_DIR}/check/rangefinderd.service)
+        set_tests_properties(systemd_unit_with_mqtt_exposure_at_most_1_5 PROPERTIES LABELS unit)
+    endif()
 endif()

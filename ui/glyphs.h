@@ -21,6 +21,7 @@ inline constexpr char kCamera = '\x02';
 inline constexpr char kSaved = '\x03';   // a tick: the reading is in the history
 inline constexpr char kUnsaved = '\x04'; // a crossed disk: it is not (disk full, ...)
 inline constexpr char kContinuous = '\x05';
+inline constexpr char kUnsent = '\x06'; // an arrow up: readings wait to reach the MQTT broker
 
 // Every glyph the screens may use, to load into the display once at start.
 std::span<const Glyph> glyphs();

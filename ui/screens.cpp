@@ -55,6 +55,18 @@ std::string fit(std::string_view text, int columns) {
     return s;
 }
 
+Lines withUnsentMark(Lines lines) {
+    if (lines.empty())
+        return lines;
+    std::string& row = lines.front();
+    for (std::size_t i = row.size(); i-- > 1;)
+        if (row[i] == ' ' && row[i - 1] == ' ') {
+            row[i] = kUnsent;
+            break;
+        }
+    return lines;
+}
+
 std::string formatDistance(double cm, Units units) {
     return number(inUnits(cm, units), 1) + " " + unitName(units);
 }

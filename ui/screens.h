@@ -62,6 +62,11 @@ Lines measuring(Layout layout, int done, int total);
 Lines result(Layout layout, Units units, const ResultView& view);
 Lines message(Layout layout, Message message);
 
+// `lines` with the "not yet sent" mark (kUnsent) in the first row's rightmost free cell
+// that has a space on its left, so it never touches text: "37.4 cm     ^" before the tick.
+// A first row with no such cell is left as it is.
+Lines withUnsentMark(Lines lines);
+
 // "37.4 cm" / "14.7 in" with one decimal.
 std::string formatDistance(double cm, Units units);
 

@@ -6,6 +6,7 @@ find_package(tomlplusplus REQUIRED)
 add_library(rangefinder_config config.cpp schema.cpp profile.cpp)
 target_include_directories(rangefinder_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_config
-    PUBLIC rangefinder_vision rangefinder_ranging rangefinder_appliance tl::expected
+    PUBLIC rangefinder_vision rangefinder_ranging rangefinder_appliance
+           rangefinder_telemetry_settings tl::expected
     PRIVATE tomlplusplus::tomlplusplus rangefinder_log)
 install(FILES rangefinder.toml DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/rangefinder)

@@ -15,6 +15,7 @@
 
 #include "app/config/schema.h"
 #include "app/log/log.h"
+#include "app/telemetry/settings.h"
 
 namespace rangefinder::config {
 namespace {
@@ -286,6 +287,28 @@ private:
     std::ostringstream out_;
 };
 
+// What the [mqtt] keys say together that each alone does not.
+std::optional<std::string> mqttProblem(const telemetry::MqttSettings& m) {
+    if (!m.device.empty())
+        if (auto bad = telemetry::badDevice(m.device); !bad.empty())
+            return "mqtt.device: \"" + m.device + "\" " + bad;
+    if (auto bad = telemetry::badPrefix(m.topicPrefix); !bad.empty())
+        return "mqtt.topic_prefix: " + bad;
+    if (auto bad = telemetry::badPrefix(m.discoveryPrefix); !bad.empty())
+        return "mqtt.discovery_prefix: " + bad;
+    if (m.enabled && m.host.empty() && m.socket.empty())
+        return "mqtt.enabled: needs mqtt.host or mqtt.socket";
+    if (!m.host.empty() && !m.socket.empty())
+        return "mqtt.socket: give mqtt.host or mqtt.socket, not both";
+    if (m.certFile.empty() != m.keyFile.empty())
+        return "mqtt.cert_file: a client certificate needs both cert_file and key_file";
+    if (!m.certFile.empty() && m.caFile.empty())
+        return "mqtt.cert_file: a client certificate needs TLS (mqtt.ca_file)";
+    if (m.retryMax < m.retryMin)
+        return "mqtt.retry_max_s: must be at least retry_min_s";
+    return std::nullopt;
+}
+
 } // namespace
 
 tl::expected<Config, std::string> parse(std::string_view text, const std::string& source) {
@@ -313,6 +336,8 @@ tl::expected<Config, std::string> parse(std::string_view text, const std::string
             loader.failKey("lcd.pins: every PCF8574 bit may drive only one pin");
         else if (config.cameras.source == CameraSource::Replay && config.cameras.dataset.empty())
             loader.failKey("cameras.source: \"replay\" needs cameras.dataset");
+        else if (auto mqtt = mqttProblem(config.mqtt))
+            loader.failKey(*mqtt);
         else if (!log::validLevels(config.log.levels))
             loader.failKey("log.levels: \"" + config.log.levels +
                            "\" is not a level spec like \"info\" or \"warn,Camera=debug\"");

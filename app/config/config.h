@@ -13,6 +13,7 @@
 #include "app/appliance/settings.h"
 #include "app/ranging/area_cubic_model.h"
 #include "app/ranging/fused_model.h"
+#include "app/telemetry/settings.h"
 #include "app/vision/settings.h"
 
 namespace rangefinder::config {
@@ -99,6 +100,7 @@ struct Config {
     ButtonSettings button;
     LcdSettings lcd;
     ServiceSettings service;
+    telemetry::MqttSettings mqtt;
 
     std::filesystem::path source; // the file it came from (empty: defaults)
     std::string text;             // the file's text, stored with each reading

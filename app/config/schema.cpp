@@ -155,6 +155,36 @@ void describe(Config& c, Binder& b) {
     b.integer("stall_s", c.service.stallS, 1, 600,
               "a capture thread silent this long withholds the watchdog keep-alive");
 
+    telemetry::MqttSettings& m = c.mqtt;
+    b.section("mqtt", "Readings to an MQTT broker (off by default): every committed reading, "
+                      "at least once, oldest first.\nThe password is never here: password_file, "
+                      "or the systemd credential mqtt-password.");
+    b.boolean("enabled", m.enabled, "publish readings (the unit needs its MQTT drop-in)");
+    b.text("host", m.host, "broker host name or address");
+    b.integer("port", m.port, 1, 65535, "broker port (TLS: usually 8883)");
+    b.text("socket", m.socket, "a broker's unix socket on this machine, instead of host and port");
+    b.text("device", m.device,
+           "the <device> in the topics; empty: rf-<12 hex digits> derived from /etc/machine-id");
+    b.text("client_id", m.clientId, "MQTT client id; empty: the device");
+    b.text("username", m.username, "user name at the broker; empty: none");
+    b.text("password_file", m.passwordFile,
+           "file holding the password; empty: $CREDENTIALS_DIRECTORY/mqtt-password if any");
+    b.text("ca_file", m.caFile,
+           "TLS: the CA certificate (PEM) the broker's must chain to; "
+           "empty: no TLS");
+    b.text("cert_file", m.certFile, "TLS: a client certificate (PEM), with key_file");
+    b.text("key_file", m.keyFile, "TLS: the client certificate's key (PEM)");
+    b.duration("keepalive_s", m.keepAlive, 5, 3600, "MQTT keep-alive");
+    b.text("topic_prefix", m.topicPrefix, "topics are <prefix>/<device>/reading and /status");
+    b.boolean("discovery", m.discovery, "publish Home Assistant MQTT discovery (retained)");
+    b.text("discovery_prefix", m.discoveryPrefix, "Home Assistant's discovery prefix");
+    b.integer("rate", m.rate, 1, 10000, "readings per second at most while a backlog drains");
+    b.integer("in_flight", m.inFlight, 1, 1000, "QoS 1 messages awaiting PUBACK at most");
+    b.duration("retry_min_s", m.retryMin, 1, 3600, "first wait before reconnecting (doubles)");
+    b.duration("retry_max_s", m.retryMax, 1, 86400, "longest wait before reconnecting");
+    b.duration("connect_timeout_s", m.connectTimeout, 1, 600,
+               "a broker that has not answered the connect by then is dropped and retried");
+
     b.section("log", "Logging.");
     b.text("levels", c.log.levels,
            "level, or per category: \"warn,Camera=debug\" (RANGEFINDER_LOG overrides)");

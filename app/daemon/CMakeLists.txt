@@ -4,11 +4,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 
 add_library(rangefinder_daemon daemon.cpp camera_worker.cpp devices.cpp event_loop.cpp
-            history_store.cpp lcd_screen.cpp recorder.cpp service.cpp)
+            history_store.cpp lcd_screen.cpp recorder.cpp service.cpp telemetry_part.cpp)
 target_include_directories(rangefinder_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rangefinder_daemon
     PUBLIC rangefinder_appliance rangefinder_config rangefinder_history rangefinder_camera
-           rangefinder_gpio rangefinder_lcd rangefinder_ui
+           rangefinder_gpio rangefinder_lcd rangefinder_ui rangefinder_telemetry
     PRIVATE rangefinder_log rangefinder_version PkgConfig::SYSTEMD opencv_imgproc)
 
 add_executable(rangefinderd main.cpp)

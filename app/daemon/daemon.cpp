@@ -18,6 +18,7 @@
 #include "app/daemon/lcd_screen.h"
 #include "app/daemon/recorder.h"
 #include "app/daemon/service.h"
+#include "app/daemon/telemetry_part.h"
 #include "app/log/log.h"
 #include "app/version/version.h"
 #include "ui/glyphs.h"
@@ -59,9 +60,12 @@ public:
             const std::string line = std::to_string(*saved) + "\n";
             [[maybe_unused]] const ssize_t n = ::write(committedFd_, line.data(), line.size());
         }
+        if (saved && telemetry)
+            telemetry->committed();
         logReading(r, saved, journal_);
     }
     void status(const std::string& text) override { service_.status(text); }
+    TelemetryPart* telemetry = nullptr; // when [mqtt] is on
 
 private:
     ServiceManager& service_;
@@ -181,6 +185,16 @@ int runDaemon(const DaemonOptions& options) {
 
     HistoryStore store(config::effective(cfg));
     (void)store.open(historyPath(cfg));
+    auto telemetry = TelemetryPart::create(cfg, historyPath(cfg));
+    if (!telemetry) {
+        logger->critical("{}", telemetry.error());
+        return kBadConfig;
+    }
+    observer.telemetry = telemetry->get();
+    MarkedScreen screen(lcd ? static_cast<appliance::Screen&>(*lcd)
+                            : static_cast<appliance::Screen&>(noScreen));
+    if (*telemetry)
+        (void)(*telemetry)->watch(loop, [&screen](bool unsent) { screen.setUnsent(unsent); });
     DatasetRecorder recorder(recordDir(cfg));
 
     LogindPower logind;
@@ -194,9 +208,7 @@ int runDaemon(const DaemonOptions& options) {
 
     appliance::Appliance app(cfg.appliance, **model,
                              appliance::Ports{steadyNow, worker,
-                                              lcd ? static_cast<appliance::Screen&>(*lcd)
-                                                  : static_cast<appliance::Screen&>(noScreen),
-                                              store, cfg.appliance.record ? &recorder : nullptr,
+                                              screen, store, cfg.appliance.record ? &recorder : nullptr,
                                               demo ? static_cast<appliance::Power&>(demoPower)
                                                    : static_cast<appliance::Power&>(logind),
                                               observer});
@@ -332,6 +344,8 @@ int runDaemon(const DaemonOptions& options) {
     const int code = loop.run();
     service.stopping();
     logger->info("rangefinderd stopping");
+    if (*telemetry)
+        (*telemetry)->stop();
     worker.stop();
     return pressOnce ? (code != 0 ? code : result) : code;
 }

@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+
+
 namespace rangefinder::telemetry {
 
 struct MqttSettings {

@@ -91,6 +91,36 @@ TEST(AValueOutOfRange, IsNamedWithItsLine) {
                 StartsWith("rf.toml:2: vision.min_roundness: 1.5 is outside"));
 }
 
+TEST(TheMqttSection, IsOffByDefaultAndReadsItsKeys) {
+    EXPECT_FALSE(parse("", "rf.toml")->mqtt.enabled);
+    auto c = parse("[mqtt]\nenabled = true\nhost = \"broker.lan\"\nport = 8883\n"
+                   "device = \"bench-2\"\nca_file = \"/etc/ssl/ca.pem\"\nrate = 5\n",
+                   "rf.toml");
+    ASSERT_TRUE(c) << c.error();
+    EXPECT_TRUE(c->mqtt.enabled);
+    EXPECT_EQ(c->mqtt.host, "broker.lan");
+    EXPECT_EQ(c->mqtt.port, 8883);
+    EXPECT_EQ(c->mqtt.device, "bench-2");
+    EXPECT_EQ(c->mqtt.caFile, "/etc/ssl/ca.pem");
+    EXPECT_EQ(c->mqtt.rate, 5);
+    EXPECT_EQ(c->mqtt.topicPrefix, "rangefinder");
+}
+
+TEST(TheMqttSection, RefusesWhatCannotWork) {
+    EXPECT_EQ(errorOf("[mqtt]\nenabled = true\n"),
+              "rf.toml:2: mqtt.enabled: needs mqtt.host or mqtt.socket");
+    EXPECT_THAT(errorOf("[mqtt]\ndevice = \"a/b\"\n"),
+                StartsWith("rf.toml:2: mqtt.device: \"a/b\" may hold only letters"));
+    EXPECT_THAT(errorOf("[mqtt]\ntopic_prefix = \"site/#\"\n"),
+                StartsWith("rf.toml:2: mqtt.topic_prefix: must not hold the wildcards"));
+    EXPECT_THAT(errorOf("[mqtt]\nhost = \"h\"\nsocket = \"/run/m.sock\"\n"),
+                StartsWith("rf.toml:3: mqtt.socket: give mqtt.host or mqtt.socket"));
+    EXPECT_THAT(errorOf("[mqtt]\ncert_file = \"c.pem\"\n"),
+                StartsWith("rf.toml:2: mqtt.cert_file: a client certificate needs both"));
+    EXPECT_THAT(errorOf("[mqtt]\npassword = \"secret\"\n"),
+                StartsWith("rf.toml:2: mqtt.password: unknown key"));
+}
+
 TEST(AnUnknownWord, ListsTheWordsThatWork) {
     EXPECT_EQ(errorOf("[display]\nunits = \"feet\"\n"),
               "rf.toml:2: display.units: \"feet\" is not one of \"cm\", \"in\"");

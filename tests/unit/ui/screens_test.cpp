@@ -37,6 +37,26 @@ TEST(TheResultScreen, ShowsTheDistanceItsSpreadAndTheCount) {
     EXPECT_EQ(l[1], std::string(1, kPlusMinus) + "0.20" + std::string(7, ' ') + "n=10");
 }
 
+TEST(TheUnsentMark, StandsBeforeTheTickOfAResult) {
+    const Lines l = withUnsentMark(result(k16x2, Units::Centimetres, reading(37.43)));
+    expectFits(l, k16x2);
+    EXPECT_EQ(l[0], std::string("37.4 cm") + std::string(7, ' ') + kUnsent + kSaved);
+    EXPECT_EQ(l[1], result(k16x2, Units::Centimetres, reading(37.43))[1]);
+}
+
+TEST(TheUnsentMark, StandsBeforeTheCamerasWhenReadyAndAtTheEndOfAMessage) {
+    const Lines r = withUnsentMark(ready(k16x2, false));
+    EXPECT_EQ(r[0], std::string("Ready") + std::string(8, ' ') + kUnsent + kCamera + kCamera);
+    const Lines m = withUnsentMark(message(k16x2, Message::NoTarget));
+    EXPECT_EQ(m[0].back(), kUnsent);
+    EXPECT_EQ(m[0].substr(0, 13), message(k16x2, Message::NoTarget)[0].substr(0, 13));
+}
+
+TEST(TheUnsentMark, NeverTouchesTextAndIsLeftOutWhereThereIsNoRoom) {
+    const Lines full{"0123456789 12345", "x"};
+    EXPECT_EQ(withUnsentMark(full), full);
+}
+
 TEST(TheResultScreen, MarksAReadingThatWasNotSaved) {
     ResultView v = reading(37.4);
     v.saved = ResultView::Saved::No;
