@@ -8,6 +8,17 @@ include(GoogleTest)
 
 set(RANGEFINDER_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# The tests see the whole tests/ tree (`#include "tests/unit/support/synth.h"`), and the
+# product's headers only through the libraries they link, as the product does.
+add_library(rangefinder_test_tree INTERFACE)
+rangefinder_expose(rangefinder_test_tree FOLDER tests)
+link_libraries(rangefinder_test_tree) # every target below
+
+# The unit tests whose units run threads are labelled `unit_threads` (one label: the discovered
+# tests cannot carry a list of them). `ctest -L unit` runs them with the others, `-L threads`
+# only them; the test command builds just this target with ThreadSanitizer.
+add_custom_target(rangefinder_threaded_tests)
+
 # rangefinder_add_gtest(<name> SOURCES ... [LIBS ...] [LABELS ...])
 # One GoogleTest binary; every TEST in it becomes a ctest entry carrying LABELS (default unit).
 function(rangefinder_add_gtest name)
@@ -22,18 +33,46 @@ function(rangefinder_add_gtest name)
         RANGEFINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
         PROPERTIES LABELS "${arg_LABELS}")
+    if(arg_LABELS STREQUAL "unit_threads")
+        add_dependencies(rangefinder_threaded_tests ${name})
+    endif()
 endfunction()
 
-add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_format.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(format PROPERTIES LABELS lint)
-add_test(NAME spdx COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_spdx.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(spdx PROPERTIES LABELS lint)
+# rangefinder_add_lint(<name> <script in tools/>): a check of the whole source tree, label lint.
+function(rangefinder_add_lint name script)
+    add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/${script}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES LABELS lint)
+endfunction()
+rangefinder_add_lint(format check_format.sh)
+rangefinder_add_lint(spdx check_spdx.sh)
+rangefinder_add_lint(shellcheck check_shell.sh)
+rangefinder_add_lint(self_contained check_self_contained.sh)
+# The layers: every #include and link against docs/architecture.md's tables, and the check's
+# own test on a fixture that crosses its table.
+# (A packager's build that runs only the unit tests needs no Python: without it these two are
+# left out; the test command installs it.)
+find_package(Python3 3.9 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    add_test(NAME layers
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py
+                     --root ${PROJECT_SOURCE_DIR} --links ${PROJECT_BINARY_DIR}/layer_links.txt)
+    add_test(NAME layers_check_finds_crossings
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers_test.sh ${Python3_EXECUTABLE})
+    set_tests_properties(layers layers_check_finds_crossings PROPERTIES LABELS lint)
+else()
+    message(STATUS "rangefinder: no python3, so no layer check in ctest -L lint")
+endif()
+# The committed diagrams are what Graphviz draws of their .dot files.
+rangefinder_add_lint(diagrams check_diagrams.sh)
 
 file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT test_lists)
 foreach(list_file IN LISTS test_lists)
     get_filename_component(dir ${list_file} DIRECTORY)
+    string(FIND "${dir}/" "${CMAKE_CURRENT_SOURCE_DIR}/bench/" in_bench)
+    if(NOT RANGEFINDER_BENCHMARKS AND in_bench EQUAL 0)
+        continue()
+    endif()
     add_subdirectory(${dir})
 endforeach()

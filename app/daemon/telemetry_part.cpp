@@ -7,7 +7,7 @@
 
 #include <systemd/sd-id128.h>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 #include "app/version/version.h"
 #include "ui/screens.h"
 
@@ -63,7 +63,7 @@ TelemetryPart::create(const config::Config& settings, const std::filesystem::pat
     auto publisher = telemetry::Publisher::start(std::move(o));
     if (!publisher)
         return tl::unexpected("MQTT: " + publisher.error());
-    log::get("Telemetry")->info("MQTT: readings go to {} (oldest first, at most {}/s)",
+    log::get(log::Category::Telemetry)->info("MQTT: readings go to {} (oldest first, at most {}/s)",
                                 m.socket.empty() ? m.host + ":" + std::to_string(m.port)
                                                  : m.socket,
                                 m.rate);

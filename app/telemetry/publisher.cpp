@@ -15,7 +15,7 @@
 #include <sys/eventfd.h>
 #include <unistd.h>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 #include "app/telemetry/messages.h"
 #include "app/telemetry/mqtt_connection.h"
 #include "app/telemetry/outbox_pump.h"
@@ -76,7 +76,7 @@ public:
         : o_(std::move(options)), history_(std::move(history)),
           topics_(topicsFor(o_.mqtt, o_.device)),
           pump_(history_, PumpSettings{o_.device, topics_.reading, o_.mqtt.rate, o_.mqtt.inFlight}),
-          wakeFd_(wakeFd), statusFd_(statusFd), log_(log::get("Telemetry")) {}
+          wakeFd_(wakeFd), statusFd_(statusFd), log_(log::get(log::Category::Telemetry)) {}
 
     void run();
     void requestStop() { stopping_ = true; }

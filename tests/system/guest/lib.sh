@@ -156,29 +156,31 @@ rig_vivid_node() {
 # loopback on both: capture input 3 (HDMI) and output 1 (HDMI), DV timings index 0, YUYV at
 # 640x480 on both sides, loop_video=1 and osd_text_mode=2 (no text drawn over the frame).
 # The left camera is instance 0, the right one instance 1; /dev/rangefinder/{left,right}
-# point at the capture nodes, as the project's udev rules do on the device.
+# point at the capture nodes, as the project's udev rules do on the device (made here, or by
+# udev itself with RIG_CAMERA_LINKS=udev: the arm64 guest runs the package's rules).
 rig_vivid_load() {
     modprobe vivid n_devs=2 node_types=0x101,0x101 || return 1
     local i side cap out
     for i in 0 1; do
         side=LEFT
         [ $i -eq 1 ] && side=RIGHT
-        rig_vivid_node $i cap cap && rig_vivid_node $i out out || {
+        if ! rig_vivid_node $i cap cap || ! rig_vivid_node $i out out; then
             echo "rig: vivid instance $i has no capture/output node" >&2
             return 1
-        }
-        v4l2-ctl -d "$cap" --set-input=3 --set-dv-bt-timings index=0 \
+        fi
+        if ! v4l2-ctl -d "$cap" --set-input=3 --set-dv-bt-timings index=0 \
             --set-fmt-video=width=$RIG_FRAME_W,height=$RIG_FRAME_H,pixelformat=YUYV \
-            -c loop_video=1,osd_text_mode=2 >/dev/null &&
-            v4l2-ctl -d "$out" --set-output=1 --set-dv-bt-timings index=0 \
+            -c loop_video=1,osd_text_mode=2 >/dev/null ||
+            ! v4l2-ctl -d "$out" --set-output=1 --set-dv-bt-timings index=0 \
                 --set-fmt-video-out=width=$RIG_FRAME_W,height=$RIG_FRAME_H,pixelformat=YUYV \
-                >/dev/null || {
+                >/dev/null; then
             echo "rig: configuring vivid instance $i ($cap, $out) failed" >&2
             return 1
-        }
+        fi
         rig_env_set "RIG_${side}_CAP" "$cap"
         rig_env_set "RIG_${side}_OUT" "$out"
     done
+    [ "${RIG_CAMERA_LINKS:-}" != udev ] || return 0
     mkdir -p /dev/rangefinder
     ln -sfn "$RIG_LEFT_CAP" /dev/rangefinder/left
     ln -sfn "$RIG_RIGHT_CAP" /dev/rangefinder/right
@@ -264,7 +266,7 @@ rig_dataset_rows() {
         IFS= read -r header || return 1
         IFS=, read -r -a names <<<"${header%$'\r'}"
         for i in "${!names[@]}"; do [ "${names[$i]}" = "$column" ] && k=$i; done
-        [ $k -ge 0 ] || { echo "rig: $dir/manifest.csv has no column $column" >&2; return 1; }
+        [ "$k" -ge 0 ] || { echo "rig: $dir/manifest.csv has no column $column" >&2; return 1; }
         i=0
         while IFS= read -r line; do
             IFS=, read -r -a fields <<<"${line%$'\r'}"
@@ -281,7 +283,7 @@ rig_dataset_rows() {
 # output node, and waits until it streams (--no-wait: rig_feeder_wait does). The images must
 # be 640x480.
 rig_feeder_start() {
-    local side=$1 hold=1 select= frames out wait=1
+    local side=$1 hold=1 select='' frames out wait=1
     shift
     [ "$1" = --no-wait ] && { wait=0; shift; }
     [ "$1" = --hold ] && { hold=$2; shift 2; }
@@ -299,13 +301,14 @@ rig_feeder_start() {
     [ "$side" = left ] && out=$RIG_LEFT_OUT
     rm -f "$RIG_STATE/feeder-$side.ready"
     printf '%s\0' --hold "$hold" ${select:+--rows "$select"} "$1" >"$RIG_STATE/feeders/$side"
-    rig_spawn "feeder-$side" "$RIG_TOOLS_DIR/rig_frame_feeder" --device "$out" --hold "$hold" \
+    rig_spawn "feeder-$side" "${RIG_FRAME_FEEDER:-$RIG_TOOLS_DIR/rig_frame_feeder}" --device "$out" --hold "$hold" \
         --ready-file "$RIG_STATE/feeder-$side.ready" "${files[@]}"
     [ $wait -eq 0 ] || rig_feeder_wait "$side"
 }
-# rig_feeder_wait left|right: waits for a feeder started with --no-wait to stream.
+# rig_feeder_wait left|right: waits (RIG_FEEDER_WAIT_S, 10 s) for a feeder started with
+# --no-wait to stream.
 rig_feeder_wait() {
-    rig_wait_until 10 rig_ready_or_gone "feeder-$1" "$RIG_STATE/feeder-$1.ready"
+    rig_wait_until "${RIG_FEEDER_WAIT_S:-10}" rig_ready_or_gone "feeder-$1" "$RIG_STATE/feeder-$1.ready"
     [ -e "$RIG_STATE/feeder-$1.ready" ] || {
         echo "rig: the $1 feeder did not start:" >&2
         cat "${RIG_SCENARIO_DIR:-/tmp}/feeder-$1.log" >&2
@@ -393,8 +396,8 @@ rig_gpio_line_used() {
 rig_gpio_irq_mapped() {
     local d chip hwirq
     for d in /sys/kernel/irq/*; do
-        read -r chip <"$d/chip_name" 2>/dev/null && [ "$chip" = irq_sim ] || continue
-        read -r hwirq <"$d/hwirq" && [ "$hwirq" = "$RIG_GPIO_LINE" ] || continue
+        if ! read -r chip <"$d/chip_name" 2>/dev/null || [ "$chip" != irq_sim ]; then continue; fi
+        if ! read -r hwirq <"$d/hwirq" || [ "$hwirq" != "$RIG_GPIO_LINE" ]; then continue; fi
         printf -v "$1" '%s' "${d##*/}"
         return 0
     done
@@ -414,8 +417,14 @@ rig_gpio_irq() { # rig_gpio_irq VAR
 # --- LCD bus: i2c-stub -------------------------------------------------------------------
 # i2c-dev and i2c-stub with one chip at 0x27 (the PCF8574 backpack's address): /dev/i2c-N
 # takes SMBus transfers, and the smbus_write trace event logs each byte the driver sends.
+# i2c-stub is the kernel's, or the module $RIG_I2C_STUB_KO (built out of tree for arm64).
 rig_i2c_setup() {
-    modprobe i2c-dev && modprobe i2c-stub chip_addr=$RIG_LCD_ADDR || return 1
+    modprobe i2c-dev || return 1
+    if [ -n "${RIG_I2C_STUB_KO:-}" ]; then
+        [ -d /sys/module/i2c_stub ] || insmod "$RIG_I2C_STUB_KO" chip_addr="$RIG_LCD_ADDR" || return 1
+    else
+        modprobe i2c-stub chip_addr="$RIG_LCD_ADDR" || return 1
+    fi
     local a name
     for a in /sys/class/i2c-adapter/i2c-*; do
         read -r name <"$a/name"
@@ -674,13 +683,14 @@ rig_daemon_up() {
     fi
     local side
     for side in left right; do
-        rig_vivid_control "$side" percentage_of_dropped_buffers=$RIG_VIVID_DROPPED_PCT || return 1
+        rig_vivid_control "$side" percentage_of_dropped_buffers="$RIG_VIVID_DROPPED_PCT" || return 1
     done
     rm -f "$RIG_DAEMON_DIR/exit-status" "$RIG_STATE/shared/shared-daemon"
     : >"$RIG_STATE/shared-daemon.started"
     rig_trace_mark "daemon start"
     rig_usec RIG_DAEMON_STARTED_US
     # A wrapper in its own session keeps the exit status; a scenario's timeout cannot end it.
+    # shellcheck disable=SC2016 # the wrapper's own bash expands its script
     NOTIFY_SOCKET=$socket WATCHDOG_USEC=$RIG_WATCHDOG_USEC setsid bash -c \
         '"${@:4}" >>"$1" 2>&1 </dev/null & echo $! >"$2"; wait $!; echo $? >"$3"' _ \
         "$RIG_DAEMON_LOG" "$RIG_STATE/shared/shared-daemon" "$RIG_DAEMON_DIR/exit-status" \
@@ -820,6 +830,7 @@ rig_daemon_press() {
         echo "  press $n: no reading logged within 20 s"
         return 1
     fi
+    # shellcheck disable=SC2034 # RIG_DISTANCE: for the scenarios
     [[ $RIG_READING =~ reading\ [a-z_]+\ ([0-9.]+)\ cm ]] && RIG_DISTANCE=${BASH_REMATCH[1]}
     RIG_PRESS_TRACE=$RIG_SCENARIO_DIR/press-$n.trace
     rig_trace_since "$mark" "$RIG_PRESS_TRACE"
@@ -849,8 +860,8 @@ rig_latency_note() {
     local kernel bytes daemon=none
     read -r kernel bytes < <(rig_press_latency "$2")
     [[ $3 =~ latency\ ([0-9.]+)\ ms ]] && daemon=${BASH_REMATCH[1]}
-    RIG_KERNEL_MS=$kernel
-    RIG_DAEMON_MS=$daemon
+    # shellcheck disable=SC2034 # for the scenarios
+    RIG_KERNEL_MS=$kernel RIG_DAEMON_MS=$daemon
     local figure="kernel $kernel ms (edge to the last of $bytes LCD bytes)"
     [ "$bytes" != 0 ] || figure="kernel none (no LCD byte after the edge)"
     local note="$1: $figure, daemon $daemon ms | ${3#*Appliance: }"

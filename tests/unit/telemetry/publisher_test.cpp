@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 #include "app/telemetry/publisher.h"
 #include "tests/tools/broker/broker.h"
 #include "tests/tools/broker/subscriber.h"

@@ -15,6 +15,9 @@
 namespace rangefinder::drivers {
 namespace {
 
+using core::PixelFormat;
+using core::Side;
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using namespace std::chrono_literals;

@@ -9,12 +9,14 @@
 #include <spdlog/sinks/ringbuffer_sink.h>
 #include <time.h>
 
-#include "app/log/log.h"
+#include "base/log/log.h"
 #include "drivers/camera/v4l2_camera.h"
 #include "fake_v4l2.h"
 
 namespace rangefinder::drivers {
 namespace {
+
+using core::PixelFormat;
 
 using testing::FakeDevice;
 using testing::FakeV4l2;
@@ -361,7 +363,9 @@ TEST_F(AV4l2Camera, StampsFramesAtDequeueWhenTheDriverClockIsNotMonotonic) {
 class ACorruptFrame : public AV4l2Camera {
 protected:
     void expectDroppedThenNextDelivered(V4l2Camera& camera) {
-        auto frame = camera.next(100ms);
+        // The fake device has both frames queued at once; the time is the two JPEG decodes,
+        // some 10 ms here and over 100 ms under qemu-user on a busy machine.
+        auto frame = camera.next(5s);
         ASSERT_TRUE(frame) << frame.error().message;
         EXPECT_EQ(frame->sequence, 2U) << "the good frame after the bad one";
         EXPECT_EQ(camera.stats().corrupt, 1U);
@@ -521,9 +525,9 @@ TEST_F(AnUnpluggedCamera, RecoversWhenTheDeviceComesBack) {
 // What the Camera category logs while it lives.
 class CameraLog {
 public:
-    CameraLog() { log::get("Camera")->sinks().push_back(sink_); }
+    CameraLog() { log::get(log::Category::Camera)->sinks().push_back(sink_); }
     ~CameraLog() {
-        auto& sinks = log::get("Camera")->sinks();
+        auto& sinks = log::get(log::Category::Camera)->sinks();
         sinks.erase(std::remove(sinks.begin(), sinks.end(), sink_), sinks.end());
     }
     std::vector<std::string> containing(const std::string& text) const {
