@@ -72,9 +72,9 @@ tl::expected<std::unique_ptr<Daemon>, int> Daemon::create(config::Config setting
         .and_then([&] { return d->makeCameras(); })
         .and_then([&] { return d->makeTelemetry(); })
         .map([&] {
-        d->makeOutputs();
-        return std::move(d);
-    });
+            d->makeOutputs();
+            return std::move(d);
+        });
 }
 
 // The thesis' cubic, or the calibration profile the settings name ([ranging] profile).

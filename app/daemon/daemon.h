@@ -91,7 +91,7 @@ private:
     std::unique_ptr<drivers::CharDisplay> display_;
     std::optional<LcdScreen> lcd_;
     NullScreen noScreen_;
-    std::optional<MarkedScreen> marked_; // lcd_ or noScreen_, with the "not yet sent" mark
+    std::optional<MarkedScreen> marked_;       // lcd_ or noScreen_, with the "not yet sent" mark
     std::unique_ptr<TelemetryPart> telemetry_; // nullptr: [mqtt] is off
     HistoryStore store_;
     DatasetRecorder recorder_;

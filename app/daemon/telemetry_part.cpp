@@ -7,16 +7,16 @@
 
 #include <systemd/sd-id128.h>
 
-#include "base/log/log.h"
 #include "app/version/version.h"
+#include "base/log/log.h"
 #include "ui/screens.h"
 
 namespace rangefinder::daemon {
 
 tl::expected<std::string, std::string> deviceIdFromMachineId() {
     // A fixed application id: the same machine always gets the same device id.
-    constexpr sd_id128_t kApp = SD_ID128_MAKE(7a, 3c, 51, 0e, 9b, 24, 4f, 6d, 8e, 12, c4, 5a, 0b,
-                                              77, e3, 19);
+    constexpr sd_id128_t kApp =
+        SD_ID128_MAKE(7a, 3c, 51, 0e, 9b, 24, 4f, 6d, 8e, 12, c4, 5a, 0b, 77, e3, 19);
     sd_id128_t id;
     if (const int r = sd_id128_get_machine_app_specific(kApp, &id); r < 0)
         return tl::unexpected(std::string("cannot derive a device id from /etc/machine-id (") +
@@ -63,10 +63,9 @@ TelemetryPart::create(const config::Config& settings, const std::filesystem::pat
     auto publisher = telemetry::Publisher::start(std::move(o));
     if (!publisher)
         return tl::unexpected("MQTT: " + publisher.error());
-    log::get(log::Category::Telemetry)->info("MQTT: readings go to {} (oldest first, at most {}/s)",
-                                m.socket.empty() ? m.host + ":" + std::to_string(m.port)
-                                                 : m.socket,
-                                m.rate);
+    log::get(log::Category::Telemetry)
+        ->info("MQTT: readings go to {} (oldest first, at most {}/s)",
+               m.socket.empty() ? m.host + ":" + std::to_string(m.port) : m.socket, m.rate);
     return std::unique_ptr<TelemetryPart>(new TelemetryPart(std::move(*publisher)));
 }
 

@@ -15,10 +15,10 @@
 #include <sys/eventfd.h>
 #include <unistd.h>
 
-#include "base/log/log.h"
 #include "app/telemetry/messages.h"
 #include "app/telemetry/mqtt_connection.h"
 #include "app/telemetry/outbox_pump.h"
+#include "base/log/log.h"
 
 namespace rangefinder::telemetry {
 namespace {

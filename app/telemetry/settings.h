@@ -6,8 +6,6 @@
 #include <string>
 #include <string_view>
 
-
-
 namespace rangefinder::telemetry {
 
 struct MqttSettings {

@@ -18,7 +18,8 @@ bool isV6(const std::string& address) {
 
 bool isAddress(const std::string& text) {
     unsigned char buf[sizeof(in6_addr)];
-    return inet_pton(AF_INET, text.c_str(), buf) == 1 || inet_pton(AF_INET6, text.c_str(), buf) == 1;
+    return inet_pton(AF_INET, text.c_str(), buf) == 1 ||
+           inet_pton(AF_INET6, text.c_str(), buf) == 1;
 }
 
 std::vector<std::string> nameserversOf(const std::string& resolvConf) {
@@ -53,10 +54,10 @@ tl::expected<BrokerAddresses, std::string> brokerAddresses(const std::string& ho
     b.resolved = true;
     for (addrinfo* a = found; a; a = a->ai_next) {
         char text[INET6_ADDRSTRLEN] = {};
-        const void* raw = a->ai_family == AF_INET6
-                              ? static_cast<const void*>(
-                                    &reinterpret_cast<sockaddr_in6*>(a->ai_addr)->sin6_addr)
-                              : &reinterpret_cast<sockaddr_in*>(a->ai_addr)->sin_addr;
+        const void* raw =
+            a->ai_family == AF_INET6
+                ? static_cast<const void*>(&reinterpret_cast<sockaddr_in6*>(a->ai_addr)->sin6_addr)
+                : &reinterpret_cast<sockaddr_in*>(a->ai_addr)->sin_addr;
         if (inet_ntop(a->ai_family, raw, text, sizeof text))
             addUnique(b.addresses, text);
     }
@@ -82,8 +83,10 @@ std::string unitDropIn(const MqttSettings& m, const BrokerAddresses& broker) {
         const bool v4 = std::any_of(allow.begin(), allow.end(), [](auto& a) { return !isV6(a); });
         if (broker.resolved)
             out << "# " << m.host << " resolved to the addresses below, and the name servers of\n"
-                << "# /etc/resolv.conf are allowed to resolve it: make this again when they change.\n";
-        out << "[Service]\nPrivateNetwork=no\nRestrictAddressFamilies=\nRestrictAddressFamilies=AF_UNIX"
+                << "# /etc/resolv.conf are allowed to resolve it: make this again when they "
+                   "change.\n";
+        out << "[Service]\nPrivateNetwork=no\nRestrictAddressFamilies=\nRestrictAddressFamilies=AF_"
+               "UNIX"
             << (v4 ? " AF_INET" : "") << (v6 ? " AF_INET6" : "") << "\n";
         for (const std::string& a : allow)
             out << "IPAddressAllow=" << a << "\n";

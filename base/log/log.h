@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Category loggers (Camera, Button, Lcd, Ranging, Appliance, History, Telemetry) shared by every part.
+// Category loggers (Camera, Button, Lcd, Ranging, Appliance, History, Telemetry) shared by every
+// part.
 #pragma once
 
 #include <array>
@@ -16,8 +17,8 @@ namespace rangefinder::log {
 // misspelt category does not compile (and is refused in the settings).
 enum class Category { Camera, Button, Lcd, Ranging, Appliance, History, Telemetry };
 
-inline constexpr std::array kCategories{Category::Camera,  Category::Button,    Category::Lcd,
-                                        Category::Ranging, Category::Appliance, Category::History,
+inline constexpr std::array kCategories{Category::Camera,   Category::Button,    Category::Lcd,
+                                        Category::Ranging,  Category::Appliance, Category::History,
                                         Category::Telemetry};
 
 std::string_view name(Category category);

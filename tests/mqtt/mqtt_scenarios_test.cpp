@@ -54,8 +54,8 @@ protected:
                "host = \"127.0.0.1\"\nport = " + std::to_string(m.port) + "\ndevice = \"" +
                m.device + "\"\nusername = \"dev1\"\npassword_file = \"" +
                dir_.write("password", "dev1-secret\n").string() +
-               "\"\nrate = " + std::to_string(m.rate) +
-               "\nretry_min_s = 1\nretry_max_s = 1\n" + m.extra;
+               "\"\nrate = " + std::to_string(m.rate) + "\nretry_min_s = 1\nretry_max_s = 1\n" +
+               m.extra;
     }
     std::unique_ptr<test::ChildProcess> daemon(const DaemonMqtt& m,
                                                std::vector<std::string> args = {}) {
@@ -285,8 +285,8 @@ TEST_F(Scenario, ABrokerThatNeverAnswersLeavesThePressLatencyAsItWas) {
     broker_.start();
     const auto [real, realLog] = measure({broker_.port()}, "real broker");
     test::SilentBroker silent;
-    const auto [stuck, stuckLog] = measure({silent.port(), "dev1", 200, "connect_timeout_s = 600\n"},
-                                           "silent broker");
+    const auto [stuck, stuckLog] =
+        measure({silent.port(), "dev1", 200, "connect_timeout_s = 600\n"}, "silent broker");
     std::printf("press latency (trigger to LCD), median of %d: %.1f ms with a broker, %.1f ms "
                 "with one that never answers\n",
                 kPresses, real, stuck);

@@ -105,11 +105,17 @@ void BM_BacklogDrain(benchmark::State& state) {
         state.SetIterationTime(drainSeconds({options(0, db, int(state.range(0)))}));
     }
     state.SetItemsProcessed(state.iterations() * kBacklog);
-    state.counters["readings_per_s"] = benchmark::Counter(
-        double(state.iterations() * kBacklog), benchmark::Counter::kIsRate);
+    state.counters["readings_per_s"] =
+        benchmark::Counter(double(state.iterations() * kBacklog), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_BacklogDrain)->ArgName("in_flight")->Arg(1)->Arg(20)->Arg(100)->UseManualTime()
-    ->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_BacklogDrain)
+    ->ArgName("in_flight")
+    ->Arg(1)
+    ->Arg(20)
+    ->Arg(100)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 void BM_FiftyDevices(benchmark::State& state) {
     const auto seed = seeded(kPerDevice);

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "base/log/log.h"
 #include "app/telemetry/publisher.h"
+#include "base/log/log.h"
 #include "tests/tools/broker/broker.h"
 #include "tests/tools/broker/subscriber.h"
 #include "tests/unit/history/sample_record.h"
