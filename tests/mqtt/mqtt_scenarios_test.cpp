@@ -205,7 +205,9 @@ TEST_F(Scenario, KillNineWhileABacklogDrainsLosesNoCommittedReading) {
         ASSERT_EQ(d->wait(10s), 128 + SIGKILL);
     }
     const std::int64_t total = committed();
+    std::filesystem::remove(socket_); // a killed daemon's; the new one's says it handles SIGTERM
     auto last = daemon(m);
+    ASSERT_TRUE(waitForSocket(20s)) << last->err();
     ASSERT_TRUE(sub.waitFor(hasAll(total), 60s)) << last->err();
     for (int i = 0; i < 3000 && reader().unpublishedCount().value() > 0; ++i)
         std::this_thread::sleep_for(10ms);
@@ -271,11 +273,11 @@ TEST_F(Scenario, ABrokerThatNeverAnswersLeavesThePressLatencyAsItWas) {
         auto d = daemon(m);
         EXPECT_TRUE(waitForSocket(20s)) << d->err();
         std::this_thread::sleep_for(1s);
-        for (int i = 0; i < kPresses; ++i) {
-            press();
-            std::this_thread::sleep_for(150ms);
+        for (std::size_t i = 0; i < std::size_t(kPresses); ++i) {
+            press(); // the next one once this one is shown: a press while measuring is ignored
+            for (int t = 0; t < 250 && latencies(d->err()).size() <= i; ++t)
+                std::this_thread::sleep_for(20ms);
         }
-        std::this_thread::sleep_for(300ms);
         d->signal(SIGTERM);
         EXPECT_EQ(d->wait(20s), 0) << name << ": " << d->err();
         const auto ms = latencies(d->err());
