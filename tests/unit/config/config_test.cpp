@@ -137,7 +137,7 @@ TEST(SettingsThatContradictEachOther, AreNamedAtTheLineOfTheFirst) {
 TEST(ALogLevelSpec, NamingACategoryThatDoesNotExistIsRefusedWithTheCategories) {
     EXPECT_EQ(errorOf("[log]\nlevels = \"info,Camra=debug\"\n"),
               "rf.toml:2: log.levels: \"info,Camra=debug\" names the unknown category \"Camra\" "
-              "(Camera, Button, Lcd, Ranging, Appliance, History)");
+              "(Camera, Button, Lcd, Ranging, Appliance, History, Telemetry)");
     EXPECT_EQ(errorOf("[log]\nlevels = \"warn,Ranging=debug,Lcd=trace\"\n"), "(no error)");
 }
 
