@@ -56,8 +56,8 @@ find_package(tl-expected 1.0 REQUIRED)
 # Each folder is one library (or program) with its own CMakeLists.txt; a folder that does
 # not exist yet is simply not built.
 set(RANGEFINDER_FOLDERS
-    base/core base/log app/version app/vision app/ranging app/config app/history app/appliance
-    ui drivers/sys drivers/camera drivers/gpio drivers/lcd app/devices
+    base/core base/log app/version app/vision app/ranging app/config app/history app/telemetry
+    app/appliance ui drivers/sys drivers/camera drivers/gpio drivers/lcd app/devices
     app/cli app/daemon systemd enclosure_cad)
 foreach(folder IN LISTS RANGEFINDER_FOLDERS)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)

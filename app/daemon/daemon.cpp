@@ -48,6 +48,8 @@ void ReadingReporter::reading(const appliance::Completed& r, const appliance::Sa
         const std::string line = std::to_string(*saved) + "\n";
         [[maybe_unused]] const ssize_t n = ::write(committedFd_, line.data(), line.size());
     }
+    if (saved && telemetry)
+        telemetry->committed();
     logReading(r, saved, journal_);
 }
 
@@ -66,10 +68,13 @@ tl::expected<std::unique_ptr<Daemon>, int> Daemon::create(config::Config setting
         log::get(log::Category::Appliance)->critical("{}", r.error());
         return tl::unexpected(kFailed);
     }
-    return d->makeModel().and_then([&] { return d->makeCameras(); }).map([&] {
-        d->makeOutputs();
-        return std::move(d);
-    });
+    return d->makeModel()
+        .and_then([&] { return d->makeCameras(); })
+        .and_then([&] { return d->makeTelemetry(); })
+        .map([&] {
+            d->makeOutputs();
+            return std::move(d);
+        });
 }
 
 // The thesis' cubic, or the calibration profile the settings name ([ranging] profile).
@@ -83,6 +88,19 @@ tl::expected<void, int> Daemon::makeModel() {
     log::get(log::Category::Ranging)
         ->info("model {}, calibrated {}-{} cm", model_->name(), model_->span().minCm,
                model_->span().maxCm);
+    return {};
+}
+
+// The MQTT publisher when [mqtt] is on; a password file or device id it cannot use is a bad
+// setting.
+tl::expected<void, int> Daemon::makeTelemetry() {
+    auto telemetry = TelemetryPart::create(settings_, devices::historyPath(settings_));
+    if (!telemetry) {
+        log::get(log::Category::Telemetry)->critical("{}", telemetry.error());
+        return tl::unexpected(kBadSettings);
+    }
+    telemetry_ = std::move(*telemetry);
+    reporter_.telemetry = telemetry_.get();
     return {};
 }
 
@@ -112,7 +130,7 @@ void Daemon::makeOutputs() {
         demoPower_ = std::make_unique<DemoPower>(loop_);
     buttons_ = devices::makeButtons(settings_);
     app_.emplace(settings_.appliance, *model_,
-                 appliance::Ports{core::monotonicNow, *worker_, screen(), store_,
+                 appliance::Ports{core::monotonicNow, *worker_, marked_.emplace(screen()), store_,
                                   settings_.appliance.record ? &recorder_ : nullptr, power(),
                                   reporter_});
 }
@@ -136,6 +154,8 @@ int Daemon::run() {
     const int code = loop_.run();
     service_.stopping();
     log::get(log::Category::Appliance)->info("rangefinderd stopping");
+    if (telemetry_)
+        telemetry_->stop();
     worker_->stop();
     if (const std::size_t lost = store_.lastSave(); lost > 0)
         logLostReadings(lost, stderrIsJournal());
@@ -145,9 +165,10 @@ int Daemon::run() {
 tl::expected<void, std::string> Daemon::start() {
     if (auto r = worker_->run(); !r)
         return tl::unexpected("capture thread: " + r.error());
-    return watchCameras().and_then([&] { return watchButtons(); }).and_then([&] {
-        return armTimers();
-    });
+    return watchCameras()
+        .and_then([&] { return watchButtons(); })
+        .and_then([&] { return watchTelemetry(); })
+        .and_then([&] { return armTimers(); });
 }
 
 tl::expected<void, std::string> Daemon::watchCameras() {
@@ -167,6 +188,13 @@ void Daemon::onCameraEvents() {
             app_->onCameraBack(back->side);
     }
     schedule();
+}
+
+// The publisher's "not yet sent" on the LCD.
+tl::expected<void, std::string> Daemon::watchTelemetry() {
+    if (!telemetry_)
+        return {};
+    return telemetry_->watch(loop_, [this](bool unsent) { marked_->setUnsent(unsent); });
 }
 
 // A trigger that does not open is logged and left out; one that opened is watched.

@@ -19,6 +19,7 @@
 #include "app/daemon/lcd_screen.h"
 #include "app/daemon/recorder.h"
 #include "app/daemon/service.h"
+#include "app/daemon/telemetry_part.h"
 #include "drivers/gpio/button.h"
 #include "drivers/lcd/char_display.h"
 
@@ -34,6 +35,7 @@ public:
     ReadingReporter(ServiceManager& service, bool journal);
     void reading(const appliance::Completed& r, const appliance::Saved& saved) override;
     void status(const std::string& text) override { service_.status(text); }
+    TelemetryPart* telemetry = nullptr; // woken by each committed reading when [mqtt] is on
 
 private:
     ServiceManager& service_;
@@ -66,10 +68,12 @@ private:
     explicit Daemon(config::Config settings, bool demo);
     tl::expected<void, int> makeModel();
     tl::expected<void, int> makeCameras();
+    tl::expected<void, int> makeTelemetry();
     void makeOutputs();
     tl::expected<void, std::string> start();
     tl::expected<void, std::string> watchCameras();
     tl::expected<void, std::string> watchButtons();
+    tl::expected<void, std::string> watchTelemetry();
     tl::expected<void, std::string> armTimers();
     void onCameraEvents();
     void keepAlive();
@@ -87,6 +91,8 @@ private:
     std::unique_ptr<drivers::CharDisplay> display_;
     std::optional<LcdScreen> lcd_;
     NullScreen noScreen_;
+    std::optional<MarkedScreen> marked_;       // lcd_ or noScreen_, with the "not yet sent" mark
+    std::unique_ptr<TelemetryPart> telemetry_; // nullptr: [mqtt] is off
     HistoryStore store_;
     DatasetRecorder recorder_;
     LogindPower logind_;

@@ -82,6 +82,8 @@ std::string_view name(Category category) {
         return "Appliance";
     case Category::History:
         return "History";
+    case Category::Telemetry:
+        return "Telemetry";
     }
     return "?";
 }
