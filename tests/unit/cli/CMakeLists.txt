@@ -21,7 +21,11 @@ rangefinder_add_gtest(calibrate_command_test SOURCES calibrate_command_test.cpp
     LIBS rangefinder_cli rangefinder_test_support opencv_imgcodecs nlohmann_json::nlohmann_json)
 
 # Issue 12, deliverable 6: no shipped program loads OpenCV's imgcodecs (nor videoio, highgui).
-add_test(NAME shipped_programs_load_no_imgcodecs
-         COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/runtime_footprint.sh --check
-                 $<TARGET_FILE:rangefinder> $<TARGET_FILE:rangefinderd>)
-set_tests_properties(shipped_programs_load_no_imgcodecs PROPERTIES LABELS unit)
+# (Not in a cross build: the host's ldd cannot load the other architecture's programs, whose
+# link lines are the same.)
+if(NOT CMAKE_CROSSCOMPILING)
+    add_test(NAME shipped_programs_load_no_imgcodecs
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/runtime_footprint.sh --check
+                     $<TARGET_FILE:rangefinder> $<TARGET_FILE:rangefinderd>)
+    set_tests_properties(shipped_programs_load_no_imgcodecs PROPERTIES LABELS unit)
+endif()

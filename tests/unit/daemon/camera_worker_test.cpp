@@ -43,6 +43,9 @@ public:
         f.image = image_.clone();
         f.time = core::monotonicNow();
         f.sequence = sequence_++;
+        if (f.sequence == 9)
+            tenthAt = f.time;
+        ++frames;
         return f;
     }
     bool streaming() const override { return streaming_; }
@@ -51,6 +54,8 @@ public:
     const cv::Mat& image() const { return image_; }
     std::atomic<bool> unplugged{false};
     std::atomic<int> opens{0}, closes{0};
+    std::atomic<int> frames{0};        // frames handed out
+    std::atomic<core::Time> tenthAt{}; // when the tenth was
 
 private:
     std::string name_;
@@ -192,11 +197,15 @@ TEST_F(ACameraWorker, KeepsOnlyTheNewestEventsForALoopThatStoppedReading) {
     settings.maxWaiting = 3;
     make(settings);
     worker->start();
-    std::this_thread::sleep_for(700ms); // ~20 pairs, nobody draining
+    // About 20 pairs with nobody draining (by the frames, not the clock: under qemu-user a
+    // frame takes far longer than its 33 ms).
+    for (int i = 0; i < 300 && (left->frames < 21 || right->frames < 21); ++i)
+        std::this_thread::sleep_for(50ms);
+    ASSERT_GE(left->frames, 21);
     const auto got = samples(worker->drain());
     ASSERT_EQ(got.size(), 3u);
     EXPECT_LT(got[0].time, got[2].time);
-    EXPECT_GT(got[2].time, core::monotonicNow() - 200ms); // the newest, not the first three
+    EXPECT_GT(got[0].time, left->tenthAt.load()); // the newest, not the first three
 }
 
 } // namespace
