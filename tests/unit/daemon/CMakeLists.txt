@@ -4,6 +4,9 @@
 rangefinder_add_gtest(daemon_parts_test SOURCES history_store_test.cpp lcd_screen_test.cpp
                       event_loop_test.cpp camera_worker_test.cpp reading_report_test.cpp
     LIBS rangefinder_daemon rangefinder_test_support)
+if(CMAKE_CROSSCOMPILING) # run under CMAKE_CROSSCOMPILING_EMULATOR (qemu-user)
+    target_compile_definitions(daemon_parts_test PRIVATE RANGEFINDER_EMULATED)
+endif()
 # rangefinderd's capture thread (CameraWorker) and its event loop run in these processes.
 rangefinder_add_gtest(daemon_process_test SOURCES daemon_process_test.cpp
     LIBS rangefinder_gpio rangefinder_history rangefinder_test_support LABELS unit_threads)

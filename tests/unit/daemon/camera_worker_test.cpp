@@ -193,6 +193,11 @@ TEST_F(ACameraWorker, BeatsItsHeartWhileIdle) {
 }
 
 TEST_F(ACameraWorker, KeepsOnlyTheNewestEventsForALoopThatStoppedReading) {
+#ifdef RANGEFINDER_EMULATED
+    // Under qemu-user the worker measures a pair far slower than the fake cameras make frames,
+    // so how many pairs exist at any moment is not known; the other tests wait for theirs.
+    GTEST_SKIP() << "timing-dependent: not run under an emulator";
+#endif
     WorkerSettings settings;
     settings.maxWaiting = 3;
     make(settings);
