@@ -6,9 +6,12 @@
 # shellcheck source=../guest/service.sh
 . "$RIG_SOURCE_DIR/tests/system/arm64/guest/service.sh"
 trap '' PIPE
-t0=$EPOCHREALTIME
+# Uptime, not the wall clock: the guest may set its clock while the scenario runs.
+read -r t0 _ </proc/uptime
 a64_poweroff_result() {
-    local took=$(((${EPOCHREALTIME/./} - ${t0/./}) / 100000)) reason=
+    local now took reason=
+    read -r now _ </proc/uptime
+    took=$(awk -v a="$t0" -v b="$now" 'BEGIN { printf "%d", (b - a) * 10 }')
     if [ -s "$RIG_SCENARIO_DIR/failed-checks" ]; then
         reason=$(head -n1 "$RIG_SCENARIO_DIR/failed-checks")
         echo "FAIL $RIG_SCENARIO_NAME ($((took / 10)).$((took % 10)) s): $reason" >>"$RIG_OUT/results.txt"
@@ -24,8 +27,10 @@ a64_on_shutdown() {
     echo "  SIGTERM at uptime $up s (the press began at $pressed s): systemd is stopping the guest program"
     rig_check "the LCD showed 'Powering off' while the button was held" \
         rig_daemon_showed "power-off press" '^Powering off' '^Release button'
+    # The journal itself, not the follower's copy: shutdown stops the follower at the same
+    # moment as this unit, so its last lines may never be written.
     rig_check "the daemon asked logind and was not refused" \
-        rig_daemon_logged '^warning Appliance: power off requested \(very long press\)'
+        eval 'journalctl -b -u "$A64_UNIT" -p warning -o cat | grep -q "power off requested (very long press)"'
     rig_check "logind is powering the system down (its journal)" \
         eval 'journalctl -b -u systemd-logind -o cat | grep -q "System is powering down"'
     journalctl -b -u systemd-logind -o cat | tail -n 5 | sed 's/^/  logind: /'
