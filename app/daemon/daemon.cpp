@@ -110,6 +110,14 @@ tl::expected<void, int> Daemon::makeCameras() {
         log::get(log::Category::Appliance)->critical("cameras: {}", stereo.error());
         return tl::unexpected(kBadSettings);
     }
+    const auto format = devices::frameFormat(settings_.cameras);
+    const core::Time began = core::monotonicNow();
+    redTable_ = vision::RedTable::shared(format, settings_.vision.red);
+    log::get(log::Category::Camera)
+        ->info("red table for {} frames made in {} ms",
+               format == core::PixelFormat::Yuyv ? "YUYV" : "BGR",
+               std::chrono::duration_cast<std::chrono::milliseconds>(core::monotonicNow() - began)
+                   .count());
     WorkerSettings worker;
     worker.vision = settings_.vision;
     worker.keepFrames = settings_.appliance.record;

@@ -20,6 +20,7 @@
 #include "app/daemon/recorder.h"
 #include "app/daemon/service.h"
 #include "app/daemon/telemetry_part.h"
+#include "app/vision/red_table.h"
 #include "drivers/gpio/button.h"
 #include "drivers/lcd/char_display.h"
 
@@ -87,6 +88,10 @@ private:
     ServiceManager service_;
     ReadingReporter reporter_;
     std::unique_ptr<ranging::DistanceModel> model_;
+    // Made before READY=1 and held, so the detectors share it: made on the capture thread at
+    // the first frame, it would delay the first reading and look like a stalled thread (about
+    // 0.2 s on this x86 core, seconds under emulation).
+    std::shared_ptr<const vision::RedTable> redTable_;
     std::unique_ptr<CameraWorker> worker_;
     std::unique_ptr<drivers::CharDisplay> display_;
     std::optional<LcdScreen> lcd_;

@@ -16,6 +16,12 @@
 #include "drivers/lcd/terminal_display.h"
 
 namespace rangefinder::devices {
+
+core::PixelFormat frameFormat(const config::CameraSettings& camera) {
+    return camera.format == config::PixelEncoding::Yuyv ? core::PixelFormat::Yuyv
+                                                        : core::PixelFormat::Bgr;
+}
+
 namespace {
 
 tl::expected<std::unique_ptr<drivers::FrameSource>, std::string>
@@ -27,8 +33,7 @@ makeCamera(const config::CameraSettings& c, core::Side side) {
         s.dataset = c.dataset;
         s.side = side;
         s.fps = c.fps > 0 ? c.fps : 30;
-        s.format = c.format == config::PixelEncoding::Yuyv ? core::PixelFormat::Yuyv
-                                                           : core::PixelFormat::Bgr;
+        s.format = frameFormat(c);
         return std::make_unique<drivers::ReplayCamera>(s);
     }
     case config::CameraSource::Libcamera: {

@@ -11,6 +11,7 @@
 #include <tl/expected.hpp>
 
 #include "app/config/config.h"
+#include "base/core/pixel_format.h"
 #include "drivers/camera/stereo_source.h"
 #include "drivers/gpio/button.h"
 #include "drivers/lcd/char_display.h"
@@ -21,6 +22,10 @@ namespace rangefinder::devices {
 // opened until it starts.
 tl::expected<std::unique_ptr<drivers::StereoSource>, std::string>
 makeStereo(const config::Config& config);
+
+// The format the cameras are asked to hand frames out in: YUYV as captured, else BGR (MJPEG
+// decoded). A V4L2 camera that falls back to MJPEG hands out BGR all the same.
+core::PixelFormat frameFormat(const config::CameraSettings& camera);
 
 // The GPIO line, the control socket and (when asked and stdin is a terminal) the keyboard.
 std::vector<std::unique_ptr<drivers::Button>> makeButtons(const config::Config& config);

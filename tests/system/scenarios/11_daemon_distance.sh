@@ -21,8 +21,12 @@ for cm in 30.0 45.0; do
     rig_check "it is the logged distance, to one decimal (log: ${RIG_DISTANCE:-none})" \
         rig_near "$lcd" "${RIG_DISTANCE:-0}" 0.051
     rig_check "with the saved tick at the end of the row" eval '[[ $row0 =~ ^[0-9.]+\ cm\ +✓$ ]]'
-    rig_check "and the spread and the $RIG_PAIRS_PER_READING pairs below ('$row1')" \
-        eval '[[ $row1 =~ ^±[0-9.]+\ +n=$RIG_PAIRS_PER_READING$ ]]'
+    # The press takes up to $RIG_PAIRS_PER_READING pairs; a starved guest may give it fewer
+    # before the reading's timeout, and the LCD must then say how many it had.
+    n=
+    [[ $RIG_READING =~ \ n=([0-9]+)/ ]] && n=${BASH_REMATCH[1]}
+    rig_check "and the spread and the logged number of pairs below ('$row1', n=${n:-none} of at most $RIG_PAIRS_PER_READING)" \
+        eval '[ -n "$n" ] && [ "$n" -ge 1 ] && [ "$n" -le $RIG_PAIRS_PER_READING ] && [[ $row1 =~ ^±[0-9.]+\ +n=$n$ ]]'
 done
 
 rig_check "rangefinder history --json lists the readings" \

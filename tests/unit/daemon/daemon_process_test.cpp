@@ -192,6 +192,11 @@ TEST(TheDaemon, TellsSystemdItIsReadyStoresAPressAndStopsCleanly) {
     EXPECT_EQ(r.pairs, 10);
     EXPECT_THAT(r.config, HasSubstr("source = \"replay\""));
     EXPECT_THAT(d.err(), HasSubstr("reading ok"));
+    // The red table is made before the cameras start, not at the capture thread's first frame.
+    const std::string err = d.err();
+    const auto table = err.find("red table for YUYV frames made in ");
+    EXPECT_NE(table, std::string::npos) << err;
+    EXPECT_LT(table, err.find("cameras streaming")) << err;
 
     d.signal(SIGTERM);
     EXPECT_EQ(d.wait(20s), 0) << d.err();
