@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
 # Daemon: the latency of a press, three times (40, 30, 40 cm: a result that draws the screen
 # already shown writes no LCD byte, so each press differs from the last), from the trigger's
-# edge interrupt to the last LCD byte of the result, from the kernel's own timestamps (the trace), beside the
-# daemon's own figure for the same press (its log line: the edge event's timestamp to the end
-# of its LCD update). Both run on CLOCK_MONOTONIC, so they must agree; under TCG both are
-# inflated, and are printed as regression figures (rig-latency lines of the rig's summary).
+# edge interrupt to the last LCD byte of the result, from the kernel's own timestamps (the
+# trace), beside the daemon's own figure for the same press (its log line: the edge event's
+# timestamp to the end of its LCD update). Both run on CLOCK_MONOTONIC, so they must agree;
+# under TCG both are inflated, and are printed as regression figures (rig-latency lines of the
+# rig's summary).
 # shellcheck shell=bash # sourced after guest/lib.sh by guest/run_scenarios.sh
 # shellcheck disable=SC2016 # the checks in single quotes are eval's to expand
 # rig-dataset: tests/data/exp2
