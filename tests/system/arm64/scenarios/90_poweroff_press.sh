@@ -6,12 +6,13 @@
 # shellcheck source=../guest/service.sh
 . "$RIG_SOURCE_DIR/tests/system/arm64/guest/service.sh"
 trap '' PIPE
-# Uptime, not the wall clock: the guest may set its clock while the scenario runs.
-read -r t0 _ </proc/uptime
+# Uptime, not the wall clock; a name of its own: the TERM trap may run inside rig_check,
+# whose local t0 would hide a global one.
+read -r a64_t0 _ </proc/uptime
 a64_poweroff_result() {
     local now took reason=
     read -r now _ </proc/uptime
-    took=$(awk -v a="$t0" -v b="$now" 'BEGIN { printf "%d", (b - a) * 10 }')
+    took=$(awk -v a="$a64_t0" -v b="$now" 'BEGIN { printf "%d", (b - a) * 10 }')
     if [ -s "$RIG_SCENARIO_DIR/failed-checks" ]; then
         reason=$(head -n1 "$RIG_SCENARIO_DIR/failed-checks")
         echo "FAIL $RIG_SCENARIO_NAME ($((took / 10)).$((took % 10)) s): $reason" >>"$RIG_OUT/results.txt"
