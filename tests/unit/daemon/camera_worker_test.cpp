@@ -10,6 +10,7 @@
 
 #include "app/daemon/camera_worker.h"
 #include "app/ranging/area_cubic_model.h"
+#include "app/vision/red_table.h"
 #include "tests/unit/support/synth.h"
 
 namespace rangefinder::daemon {
@@ -66,6 +67,14 @@ private:
 
 class ACameraWorker : public ::testing::Test {
 protected:
+    // Made once and held, as the daemon holds it, so the worker's first frame does not make
+    // it (seconds under qemu-user on a busy machine, past these tests' waits).
+    static void SetUpTestSuite() {
+        table = vision::RedTable::shared(core::PixelFormat::Bgr, vision::VisionSettings{}.red);
+    }
+    static void TearDownTestSuite() { table.reset(); }
+    static inline std::shared_ptr<const vision::RedTable> table;
+
     ranging::AreaCubicModel model;
     FakeCamera* left = nullptr;
     FakeCamera* right = nullptr;
@@ -113,7 +122,7 @@ protected:
 TEST_F(ACameraWorker, MeasuresEveryPairWithTheMeterAndHandsItToTheLoop) {
     make();
     worker->start();
-    const auto got = samples(events(3s, atLeast(3)));
+    const auto got = samples(events(10s, atLeast(3)));
     ASSERT_GE(got.size(), 3u);
     ranging::PairMeter meter(model);
     const ranging::PairReading expected = meter.measure(left->image(), right->image());
@@ -135,7 +144,7 @@ TEST_F(ACameraWorker, KeepsBgrCopiesOfBothFramesWhenRecording) {
     settings.keepFrames = true;
     make(settings);
     worker->start();
-    const auto got = samples(events(3s, atLeast(1)));
+    const auto got = samples(events(10s, atLeast(1)));
     ASSERT_FALSE(got.empty());
     ASSERT_TRUE(got[0].frames);
     EXPECT_EQ(got[0].frames->left.size(), cv::Size(640, 480));
@@ -145,7 +154,7 @@ TEST_F(ACameraWorker, KeepsBgrCopiesOfBothFramesWhenRecording) {
 TEST_F(ACameraWorker, ReportsALostCameraOnceAndItsReturn) {
     make();
     worker->start();
-    ASSERT_FALSE(samples(events(3s, atLeast(1))).empty());
+    ASSERT_FALSE(samples(events(10s, atLeast(1))).empty());
     right->unplugged = true;
     auto lost = events(1s); // many failed frames in that time
     int losses = 0;
@@ -157,7 +166,7 @@ TEST_F(ACameraWorker, ReportsALostCameraOnceAndItsReturn) {
         }
     EXPECT_EQ(losses, 1);
     right->unplugged = false;
-    const auto back = events(3s, [](const std::vector<CameraEvent>& e) {
+    const auto back = events(10s, [](const std::vector<CameraEvent>& e) {
         return std::any_of(e.begin(), e.end(), [](const CameraEvent& x) {
             return std::holds_alternative<CameraBack>(x);
         });
@@ -172,7 +181,7 @@ TEST_F(ACameraWorker, ReportsALostCameraOnceAndItsReturn) {
 TEST_F(ACameraWorker, ClosesTheCamerasWhenStoppedAndOpensThemAgain) {
     make();
     worker->start();
-    ASSERT_FALSE(samples(events(3s, atLeast(1))).empty());
+    ASSERT_FALSE(samples(events(10s, atLeast(1))).empty());
     worker->stop();
     events(1s, [&](const auto&) { return left->closes > 0 && right->closes > 0; });
     EXPECT_GT(left->closes, 0);
@@ -180,7 +189,7 @@ TEST_F(ACameraWorker, ClosesTheCamerasWhenStoppedAndOpensThemAgain) {
     (void)events(100ms); // what was in flight
     EXPECT_TRUE(samples(events(300ms)).empty()) << "no pairs while stopped";
     worker->start();
-    EXPECT_FALSE(samples(events(3s, atLeast(1))).empty());
+    EXPECT_FALSE(samples(events(10s, atLeast(1))).empty());
     EXPECT_EQ(left->opens, 2);
 }
 
