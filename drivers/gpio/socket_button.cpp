@@ -16,9 +16,6 @@
 namespace rangefinder::drivers {
 namespace {
 
-constexpr std::size_t kMaxClients = 16;
-constexpr std::chrono::seconds kClientPatience{2};
-
 bool toAddress(const std::string& path, sockaddr_un& addr) {
     addr = {};
     addr.sun_family = AF_UNIX;
@@ -112,11 +109,7 @@ tl::expected<void, DeviceError> SocketButton::open() {
     dev_ = st.st_dev;
     inode_ = st.st_ino;
     listen_ = std::move(sock);
-    if (auto r = poller_.open(); !r) {
-        close();
-        return fail(r.error());
-    }
-    if (auto r = poller_.add(listen_.get()); !r) {
+    if (auto r = watch(); !r) {
         close();
         return fail(r.error());
     }
@@ -124,6 +117,16 @@ tl::expected<void, DeviceError> SocketButton::open() {
     std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(config_.mode));
     log::get(log::Category::Button)->info("{}: listening (mode {})", name(), mode);
     return {};
+}
+
+tl::expected<void, DeviceError> SocketButton::watch() {
+    if (auto r = poller_.open(); !r)
+        return r;
+    if (auto r = deadline_.open(); !r)
+        return r;
+    if (auto r = poller_.add(listen_.get()); !r)
+        return r;
+    return poller_.add(deadline_.fd());
 }
 
 void SocketButton::acceptAll(std::chrono::nanoseconds now) {
@@ -152,7 +155,7 @@ bool SocketButton::serve(Client& client, std::chrono::nanoseconds now,
     std::array<char, 64> buffer{};
     const ssize_t n = ::recv(client.fd.get(), buffer.data(), buffer.size(), MSG_DONTWAIT);
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
-        return now - client.since > kClientPatience;
+        return now - client.since >= config_.patience;
     if (n <= 0)
         return true;
     const std::string_view message(buffer.data(), static_cast<std::size_t>(n));
@@ -177,6 +180,7 @@ tl::expected<std::vector<core::ButtonEvent>, DeviceError> SocketButton::read() {
     if (!listen_)
         return tl::unexpected(DeviceError{DeviceError::Kind::Failed, 0, name() + ": not open"});
     const std::chrono::nanoseconds now = core::monotonicNow();
+    deadline_.consume();
     acceptAll(now);
     std::vector<core::ButtonEvent> out;
     for (auto it = clients_.begin(); it != clients_.end();) {
@@ -187,7 +191,17 @@ tl::expected<std::vector<core::ButtonEvent>, DeviceError> SocketButton::read() {
             ++it;
         }
     }
+    armForOldest();
     return out;
+}
+
+void SocketButton::armForOldest() {
+    if (clients_.empty()) {
+        deadline_.disarm();
+        return;
+    }
+    // Clients are kept in the order they came, so the first is the first to run out.
+    deadline_.armAt(clients_.front().since + config_.patience);
 }
 
 } // namespace rangefinder::drivers

@@ -116,6 +116,53 @@ TEST(ASocketButton, AnswersAnUnknownRequestWithAnErrorAndNoEdges) {
     ::close(client);
 }
 
+// Whether the daemon closed `client` (EOF) within `timeout`, serving the button meanwhile.
+bool closedWhileServing(SocketButton& button, int client, std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+        serve(button, 1, 20ms);
+        char byte = 0;
+        if (::recv(client, &byte, 1, MSG_DONTWAIT) == 0)
+            return true;
+    }
+    return false;
+}
+
+TEST(ASocketButton, DropsAnIdleClientOnItsOwnWithoutOtherTraffic) {
+    TempDir dir;
+    SocketButton button({.path = dir.file("control.sock"), .patience = 200ms});
+    ASSERT_TRUE(button.open());
+    const int client = testing_support::connectedClient(dir.file("control.sock"));
+    ASSERT_GE(client, 0);
+    const auto start = std::chrono::steady_clock::now();
+    // Nothing but the idle client: only the button's own timer can wake its fd.
+    EXPECT_TRUE(closedWhileServing(button, client, 2000ms));
+    EXPECT_GE(std::chrono::steady_clock::now() - start, 200ms);
+    ::close(client);
+    pollfd p{button.fd(), POLLIN, 0};
+    EXPECT_EQ(::poll(&p, 1, 300), 0) << "the fd stays readable with no client left";
+}
+
+TEST(ASocketButton, KeepsNoMoreThanItsCapOfIdleClientsAndStillServesAPress) {
+    TempDir dir;
+    SocketButton button({.path = dir.file("control.sock"), .patience = 10s});
+    ASSERT_TRUE(button.open());
+    std::vector<int> idle;
+    for (std::size_t i = 0; i < kMaxClients + 4; ++i) {
+        idle.push_back(testing_support::connectedClient(dir.file("control.sock")));
+        ASSERT_GE(idle.back(), 0);
+        ASSERT_TRUE(button.read());
+    }
+    // The four oldest were pushed out at once, long before their patience ran out.
+    for (std::size_t i = 0; i < idle.size(); ++i) {
+        char byte = 0;
+        EXPECT_EQ(::recv(idle[i], &byte, 1, MSG_DONTWAIT) == 0, i < 4) << "client " << i;
+    }
+    EXPECT_EQ(pressAndServe(button, dir.file("control.sock")).size(), 2u);
+    for (const int fd : idle)
+        ::close(fd);
+}
+
 TEST(ASocketButton, ReplacesAStaleSocketFileLeftByACrashedDaemon) {
     TempDir dir;
     ::close(testing_support::boundSocket(dir.file("control.sock"), false));
