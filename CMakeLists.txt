@@ -16,6 +16,9 @@ endif()
 option(RANGEFINDER_WERROR "Treat compiler warnings as errors" OFF)
 option(RANGEFINDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RANGEFINDER_TSAN "Build with ThreadSanitizer (the threaded units: ctest -L threads)" OFF)
+# The libFuzzer build of tests/fuzz (tests/fuzz/run_fuzzers.sh): clang, every library
+# instrumented for coverage and built with ASan and UBSan.
+option(RANGEFINDER_FUZZ "Instrument for libFuzzer (clang only; the harnesses of tests/fuzz)" OFF)
 option(BUILD_TESTING "Build the tests" ON)
 # The package build (debian/rules) leaves the benchmarks out: a packager runs the unit tests.
 option(RANGEFINDER_BENCHMARKS "Build the benchmarks (ctest label bench)" ON)
@@ -43,6 +46,14 @@ endif()
 if(RANGEFINDER_TSAN)
     add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
     add_link_options(-fsanitize=thread)
+endif()
+if(RANGEFINDER_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR RANGEFINDER_SANITIZE OR RANGEFINDER_TSAN)
+        message(FATAL_ERROR "RANGEFINDER_FUZZ needs clang and neither RANGEFINDER_SANITIZE nor _TSAN")
+    endif()
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Only the OpenCV modules the code uses are linked; no shipped program links imgcodecs (PNG is

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # The test command (README, .ci/run): installs what is missing, builds, runs every ctest
-# label (lint, unit, data, durability, cad, system, system_arm64, bench, package), then the
-# unit tests again under ASan and UBSan and the threaded ones under TSan.
+# label (lint, unit, data, durability, cad, system, system_arm64, bench, package), the fuzzers
+# for a bounded time, then the unit tests again under ASan and UBSan and the threaded ones
+# under TSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${JOBS:-2}
@@ -19,6 +20,10 @@ export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRANGEFINDER_WERROR=ON
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
+
+# The libFuzzer harnesses (tests/fuzz/README.md): a clang build of only what they link, each
+# run for FUZZ_SECONDS (60), two at a time; any crash, leak, hang or out-of-memory fails.
+bash tests/fuzz/run_fuzzers.sh --time "${FUZZ_SECONDS:-60}" --jobs "$jobs"
 
 # The sanitizer build is also the build without libcamera, so both configurations are built.
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRANGEFINDER_SANITIZE=ON -DRANGEFINDER_WERROR=ON \

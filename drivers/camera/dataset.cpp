@@ -91,19 +91,25 @@ std::optional<std::vector<std::string>> splitCsvLine(const std::string& line) {
 }
 
 tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir) {
+    const std::filesystem::path manifest = dir / "manifest.csv";
+    const std::string where = quote(manifest);
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec))
+        return tl::unexpected(quote(dir) + ": not a dataset folder (no such directory)");
+    if (auto why = core::notRegularFile(manifest))
+        return tl::unexpected(where + ": " + *why);
+    std::ifstream in(manifest);
+    if (!in)
+        return tl::unexpected(where + ": cannot open: " + std::strerror(errno));
+    return parseManifest(in, dir);
+}
+
+tl::expected<Dataset, std::string> parseManifest(std::istream& in,
+                                                 const std::filesystem::path& dir) {
     Dataset ds;
     ds.dir = dir;
     ds.manifest = dir / "manifest.csv";
     const std::string where = quote(ds.manifest);
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec))
-        return tl::unexpected(quote(dir) + ": not a dataset folder (no such directory)");
-    if (auto why = core::notRegularFile(ds.manifest))
-        return tl::unexpected(where + ": " + *why);
-    std::ifstream in(ds.manifest);
-    if (!in)
-        return tl::unexpected(where + ": cannot open: " + std::strerror(errno));
-
     std::string line;
     int lineNo = 0;
     auto fail = [&](const std::string& what) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <istream>
 #include <map>
 #include <optional>
 #include <string>
@@ -42,6 +43,10 @@ inline constexpr double kMinActualCm = 1, kMaxActualCm = 10000;
 // line: "DIR/manifest.csv:7: ...". A header without rows is a dataset of no pairs (a
 // recording just begun); measuring one is refused by its callers.
 tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir);
+// The same checks on a manifest's text already opened (the seam of tests/fuzz); messages name
+// DIR/manifest.csv.
+tl::expected<Dataset, std::string> parseManifest(std::istream& in,
+                                                 const std::filesystem::path& dir);
 
 // Adds frame pairs to a dataset folder: PNGs (writePng, image_file.h) named left_000001.png /
 // right_000001.png and a row each in manifest.csv (header `left,right,actual_cm` plus the extra

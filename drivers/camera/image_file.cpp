@@ -136,9 +136,14 @@ tl::expected<ImageFile, std::string> readImageFile(const std::filesystem::path& 
     auto bytes = readBounded(path);
     if (!bytes)
         return tl::unexpected(path.string() + ": " + bytes.error());
-    if (bytes->empty())
+    return checkImageFile(path, std::move(*bytes));
+}
+
+tl::expected<ImageFile, std::string> checkImageFile(const std::filesystem::path& path,
+                                                    std::vector<std::uint8_t> bytes) {
+    if (bytes.empty())
         return tl::unexpected(path.string() + ": empty file (0 bytes)");
-    auto file = checkImage(ImageFile{path, ImageFormat::Png, {}, std::move(*bytes)});
+    auto file = checkImage(ImageFile{path, ImageFormat::Png, {}, std::move(bytes)});
     if (!file)
         return tl::unexpected(path.string() + ": " + file.error());
     return file;

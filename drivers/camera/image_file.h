@@ -36,6 +36,9 @@ struct ImageFile {
 // the end, or no IEND) or one with bytes after IEND, a JPEG without its end-of-image marker
 // (zero padding after it is allowed), a bad header, and a frame size beyond the limits above.
 tl::expected<ImageFile, std::string> readImageFile(const std::filesystem::path& path);
+// The same checks on a file's bytes already read (the seam of tests/fuzz); `path` names it.
+tl::expected<ImageFile, std::string> checkImageFile(const std::filesystem::path& path,
+                                                    std::vector<std::uint8_t> bytes);
 
 // Decodes to 8-bit BGR, the pixels cv::imdecode(IMREAD_COLOR) gives: PNG with libspng, JPEG
 // with MjpegDecoder (the camera path's; any libjpeg warning means corrupt data). EXIF
