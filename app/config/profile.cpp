@@ -83,13 +83,16 @@ public:
     }
 
     cv::Size size(const toml::table& t, const std::string& path, const std::string& key) {
-        const std::vector<double> v = reals(t, path, key, 2);
-        for (const double x : v)
+        const toml::node* node = get(t, path, key); // missing: get() said so
+        const auto v = node ? toml_.numbers(*node, join(path, key), 2) : std::nullopt;
+        if (!v)
+            return {};
+        for (const double x : *v)
             if (x < 1 || x > 16384 || x != std::floor(x)) {
-                fail(*t.get(key), join(path, key), "expected two whole numbers 1..16384");
+                fail(*node, join(path, key), "expected two whole numbers 1..16384");
                 return {};
             }
-        return {static_cast<int>(v[0]), static_cast<int>(v[1])};
+        return {static_cast<int>((*v)[0]), static_cast<int>((*v)[1])};
     }
 
     ranging::DistanceRange span(const toml::table& t, const std::string& path) {

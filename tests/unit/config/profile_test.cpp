@@ -69,6 +69,22 @@ TEST(AProfile, NamesTheLineOfAMissingKey) {
         << read.error();
 }
 
+// Found by tests/fuzz (profile): a missing image_size was a null dereference (SIGSEGV).
+TEST(AProfile, NamesAMissingImageSizeOfEitherPart) {
+    for (const auto& [part, key] :
+         {std::pair{Profile{area(), std::nullopt}, "area.image_size"},
+          std::pair{Profile{std::nullopt, stereo()}, "stereo.image_size"}}) {
+        std::string text = profileText(part);
+        const auto at = text.find("image_size = ");
+        ASSERT_NE(at, std::string::npos);
+        text.erase(at, text.find('\n', at) - at + 1);
+        const auto read = parseProfile(text, "p.toml");
+        ASSERT_FALSE(read) << key;
+        EXPECT_NE(read.error().find(std::string(key) + ": missing"), std::string::npos)
+            << read.error();
+    }
+}
+
 TEST(AProfile, RefusesAnUnknownKey) {
     const auto read = parseProfile(profileText({area(), std::nullopt}) + "colour = 3\n", "p.toml");
     ASSERT_FALSE(read);
