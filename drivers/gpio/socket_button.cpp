@@ -153,13 +153,16 @@ void SocketButton::acceptAll(std::chrono::nanoseconds now) {
 bool SocketButton::serve(Client& client, std::chrono::nanoseconds now,
                          std::vector<core::ButtonEvent>& out) {
     std::array<char, 64> buffer{};
-    const ssize_t n = ::recv(client.fd.get(), buffer.data(), buffer.size(), MSG_DONTWAIT);
+    // MSG_TRUNC: the length of the whole message, so a longer one is not judged by its start.
+    const ssize_t n =
+        ::recv(client.fd.get(), buffer.data(), buffer.size(), MSG_DONTWAIT | MSG_TRUNC);
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
         return now - client.since >= config_.patience;
     if (n <= 0)
         return true;
-    const std::string_view message(buffer.data(), static_cast<std::size_t>(n));
-    const std::optional<PressKind> kind = parseRequest(message);
+    const auto length = static_cast<std::size_t>(n);
+    const std::optional<PressKind> kind =
+        length <= buffer.size() ? parseRequest({buffer.data(), length}) : std::nullopt;
     std::string reply;
     if (kind) {
         const auto edges = press_.next(*kind, now);

@@ -116,6 +116,23 @@ TEST(ASocketButton, AnswersAnUnknownRequestWithAnErrorAndNoEdges) {
     ::close(client);
 }
 
+// Found by tests/fuzz (control_socket): only the first 64 bytes of a request were read, so a
+// longer message that began "press" and newlines was taken for a press.
+TEST(ASocketButton, RefusesARequestLongerThanItReadsThoughItStartsAsAPress) {
+    TempDir dir;
+    SocketButton button({.path = dir.file("control.sock")});
+    ASSERT_TRUE(button.open());
+    const int client = testing_support::connectedClient(dir.file("control.sock"));
+    const std::string request = "press" + std::string(70, '\n') + "jump";
+    ASSERT_EQ(::send(client, request.data(), request.size(), 0),
+              static_cast<ssize_t>(request.size()));
+    EXPECT_THAT(serve(button, 1, 300ms), IsEmpty());
+    char reply[128] = {};
+    ASSERT_GT(::recv(client, reply, sizeof reply - 1, MSG_DONTWAIT), 0);
+    EXPECT_THAT(std::string(reply), testing::StartsWith("error"));
+    ::close(client);
+}
+
 // Whether the daemon closed `client` (EOF) within `timeout`, serving the button meanwhile.
 bool closedWhileServing(SocketButton& button, int client, std::chrono::milliseconds timeout) {
     const auto end = std::chrono::steady_clock::now() + timeout;
