@@ -169,9 +169,10 @@ std::string compactUtc(std::int64_t unixMs) {
 }
 
 std::optional<std::int64_t> parseTime(std::string_view text, std::int64_t now) {
-    if (text.size() >= 10 && text[4] == '-')
-        return parseIso(text);
-    return parseRelative(text, now);
+    const auto t = text.size() >= 10 && text[4] == '-' ? parseIso(text) : parseRelative(text, now);
+    if (!t || *t < kEarliestUnixMs || *t > kLatestUnixMs)
+        return std::nullopt;
+    return t;
 }
 
 } // namespace rangefinder::history

@@ -23,7 +23,12 @@ std::string compactUtc(std::int64_t unixMs);
 //    with "Z" or an offset "+01:00" / "-0530" after the time; without one it is UTC, as the
 //    history prints it; a space may stand for the "T";
 //  - relative to `nowUnixMs`: a whole number and a unit, "90s", "15m", "1h", "2d", "1w".
-// nullopt for anything else, including impossible dates like 2026-02-30.
+// nullopt for anything else, including impossible dates like 2026-02-30 and times before
+// kEarliestUnixMs or after kLatestUnixMs ("99999999w" ago), which formatUtc cannot print.
 std::optional<std::int64_t> parseTime(std::string_view text, std::int64_t nowUnixMs);
+
+// The times of four-digit years: 0000-01-01T00:00:00.000Z to 9999-12-31T23:59:59.999Z.
+inline constexpr std::int64_t kEarliestUnixMs = -62'167'219'200'000;
+inline constexpr std::int64_t kLatestUnixMs = 253'402'300'799'999;
 
 } // namespace rangefinder::history

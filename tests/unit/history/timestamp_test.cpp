@@ -54,6 +54,23 @@ TEST(ParseTime, CountsRelativeTimesBackFromNow) {
     EXPECT_EQ(parseTime("1w", k10am), k10am - 7 * 24 * kHour);
 }
 
+TEST(ParseTime, TakesTheTimesOfFourDigitYearsOnly) {
+    EXPECT_EQ(formatUtc(kEarliestUnixMs), "0000-01-01T00:00:00.000Z");
+    EXPECT_EQ(formatUtc(kLatestUnixMs), "9999-12-31T23:59:59.999Z");
+    EXPECT_EQ(parseTime("0000-01-01", k10am), kEarliestUnixMs);
+    EXPECT_EQ(parseTime("9999-12-31T23:59:59.999", k10am), kLatestUnixMs);
+    EXPECT_FALSE(parseTime("0000-01-01T00:00+00:01", k10am));
+    EXPECT_FALSE(parseTime("9999-12-31T23:59-00:01", k10am));
+}
+
+// Found by tests/fuzz (history_time): "20151352w" ago is about 384 000 years BC, which
+// formatUtc printed as 9035-04-05 ("no readings since 9035-04-05...").
+TEST(ParseTime, RefusesARelativeTimeBeforeTheYearZero) {
+    EXPECT_FALSE(parseTime("20151352w", k10am));
+    EXPECT_FALSE(parseTime("999999999w", k10am));
+    EXPECT_TRUE(parseTime("100000w", k10am)); // 1 900 years ago
+}
+
 TEST(ParseTime, RefusesWhatIsNotATime) {
     for (const char* bad : {"",
                             "h",
