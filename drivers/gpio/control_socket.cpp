@@ -53,6 +53,8 @@ std::string_view requestFor(PressKind kind) {
 }
 
 std::optional<PressKind> parseRequest(std::string_view message) {
+    if (message.size() > kMaxRequestBytes)
+        return std::nullopt;
     while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
         message.remove_suffix(1);
     if (message == "press")

@@ -17,13 +17,16 @@ namespace rangefinder::drivers {
 // answers "ok" (or "error <why>") and closes. Access is the socket file's mode (0660):
 // connecting needs write permission, so only the service's group can press.
 inline constexpr std::string_view kAck = "ok";
+// The longest request the daemon reads; a longer message is no request, whatever its start.
+inline constexpr std::size_t kMaxRequestBytes = 64;
 
 // $RUNTIME_DIRECTORY/control.sock under systemd (RuntimeDirectory=rangefinder), else
 // /run/rangefinder/control.sock, where the service's socket is for a client in a shell.
 std::string defaultControlSocketPath();
 
 std::string_view requestFor(PressKind kind);
-// "press" or "long", ignoring a trailing newline; anything else is empty.
+// "press" or "long", ignoring trailing newlines; anything else (or longer than
+// kMaxRequestBytes) is empty.
 std::optional<PressKind> parseRequest(std::string_view message);
 
 struct PressError {

@@ -152,7 +152,7 @@ void SocketButton::acceptAll(std::chrono::nanoseconds now) {
 
 bool SocketButton::serve(Client& client, std::chrono::nanoseconds now,
                          std::vector<core::ButtonEvent>& out) {
-    std::array<char, 64> buffer{};
+    std::array<char, kMaxRequestBytes> buffer{};
     // MSG_TRUNC: the length of the whole message, so a longer one is not judged by its start.
     const ssize_t n =
         ::recv(client.fd.get(), buffer.data(), buffer.size(), MSG_DONTWAIT | MSG_TRUNC);

@@ -38,6 +38,14 @@ TEST(TheControlSocketProtocol, KnowsItsTwoRequests) {
     EXPECT_EQ(parseRequest(""), std::nullopt);
 }
 
+// Found by tests/fuzz (control_socket): "press" and newlines past the 64 bytes the daemon
+// reads were a press to the parser and an unknown request to the daemon.
+TEST(TheControlSocketProtocol, TakesNoRequestLongerThanTheDaemonReads) {
+    const std::string press = "press" + std::string(kMaxRequestBytes - 5, '\n');
+    EXPECT_EQ(parseRequest(press), PressKind::Short);
+    EXPECT_EQ(parseRequest(press + "\n"), std::nullopt);
+}
+
 TEST(TheControlSocketProtocol, LivesInTheServicesRuntimeDirectory) {
     ::setenv("RUNTIME_DIRECTORY", "/run/rangefinder-test:/run/other", 1);
     EXPECT_EQ(defaultControlSocketPath(), "/run/rangefinder-test/control.sock");
