@@ -34,10 +34,10 @@ done
 export CCACHE_DIR=${CCACHE_DIR:-/var/cache/rangefinder-ci/ccache-host} CCACHE_BASEDIR=$PWD \
     CCACHE_NOHASHDIR=true
 launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 mkdir -p "$build"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_C_COMPILER=clang -DRANGEFINDER_FUZZ=ON -DRANGEFINDER_WITH_LIBCAMERA=OFF \
+    -DRANGEFINDER_FUZZ=ON -DRANGEFINDER_WITH_LIBCAMERA=OFF \
     -DRANGEFINDER_BENCHMARKS=OFF "${launcher[@]}" >"$build/configure.log" ||
     { cat "$build/configure.log" >&2 && exit 1; }
 targets=(--target rangefinder_fuzzers) # all at once: make builds several targets one by one
