@@ -149,11 +149,12 @@ TEST_F(AStereoSource, SaysBothWhenBothAreLost) {
     ASSERT_TRUE(stereo->start());
     script(*left, lost("L gone"));
     script(*right, lost("R gone"));
-    // Each loss is reported once as it happens; once both are down, a call says both.
+    // Each loss is reported once as it happens; once both are down, a call says both. A
+    // timeout (no side either) only means the capture threads have not run yet: a busy machine.
     tl::expected<StereoFrame, StereoError> r;
     for (int i = 0; i < 200; ++i) {
         r = stereo->next(10ms);
-        if (!r && !r.error().side)
+        if (!r && !r.error().side && r.error().kind != FrameErrorKind::Timeout)
             break;
     }
     ASSERT_FALSE(r);
