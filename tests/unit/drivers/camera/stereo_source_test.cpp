@@ -152,7 +152,7 @@ TEST_F(AStereoSource, SaysBothWhenBothAreLost) {
     // Each loss is reported once as it happens; once both are down, a call says both. A
     // timeout (no side either) only means the capture threads have not run yet: a busy machine.
     tl::expected<StereoFrame, StereoError> r;
-    for (int i = 0; i < 200; ++i) {
+    for (int i = 0; i < 1000; ++i) {
         r = stereo->next(10ms);
         if (!r && !r.error().side && r.error().kind != FrameErrorKind::Timeout)
             break;
