@@ -179,4 +179,13 @@ Lines message(Layout layout, Message m) {
     return frame(layout, {});
 }
 
+Lines disagree(Layout layout, Units units, std::optional<double> leftCm,
+               std::optional<double> rightCm) {
+    if (!leftCm || !rightCm)
+        return frame(layout, {"Cameras disagree", "Recalibrate rig"});
+    return frame(layout, {"Cameras disagree", "L" + number(inUnits(*leftCm, units), 1) + "  R" +
+                                                  number(inUnits(*rightCm, units), 1) + " " +
+                                                  unitName(units)});
+}
+
 } // namespace rangefinder::ui

@@ -61,6 +61,10 @@ Lines asleep(Layout layout); // the cameras are off to save the battery
 Lines measuring(Layout layout, int done, int total);
 Lines result(Layout layout, Units units, const ResultView& view);
 Lines message(Layout layout, Message message);
+// An inconsistent reading: "Cameras disagree", then each camera's own distance when both have
+// one ("L28.1  R36.4 cm"), else what to do ("Recalibrate rig": the methods disagree).
+Lines disagree(Layout layout, Units units, std::optional<double> leftCm,
+               std::optional<double> rightCm);
 
 // `lines` with the "not yet sent" mark (kUnsent) in the first row's rightmost free cell
 // that has a space on its left, so it never touches text: "37.4 cm     ^" before the tick.

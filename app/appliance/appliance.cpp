@@ -218,6 +218,11 @@ void Appliance::publish(Completed done) {
 
 ui::Lines Appliance::screenFor(const Completed& done, const Saved& saved) const {
     const ranging::Reading& r = done.reading;
+    auto side = [](const ranging::Summary& s) {
+        return s.n > 0 ? std::optional<double>(s.mean) : std::nullopt;
+    };
+    if (r.status == ranging::Status::Inconsistent)
+        return ui::disagree(settings_.layout, settings_.units, side(r.leftCm), side(r.rightCm));
     if (!r.distanceCm)
         return ui::message(settings_.layout, messageFor(r.status));
     const bool stored = done.kind != ReadingKind::Live;

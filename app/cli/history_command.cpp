@@ -75,7 +75,7 @@ std::string csvField(const std::string& s) {
 void writeCsv(std::ostream& out, const std::vector<history::HistoryEntry>& entries) {
     out << "id,time,unix_ms,status,distance_cm,stddev_cm,stderr_cm,pairs,measured,left_area,"
            "left_cx,left_cy,right_area,right_cx,right_cy,model,latency_ms,skew_ms,"
-           "config_sha256,sent_unix_ms\n";
+           "config_sha256,sent_unix_ms,left_distance_cm,right_distance_cm,dropped\n";
     for (const auto& e : entries) {
         const history::HistoryRecord& r = e.record;
         const std::string fields[] = {std::to_string(e.id),
@@ -98,7 +98,10 @@ void writeCsv(std::ostream& out, const std::vector<history::HistoryEntry>& entri
                                       number(r.skewMs),
                                       e.configSha256,
                                       e.publishedUnixMs ? std::to_string(*e.publishedUnixMs)
-                                                        : std::string()};
+                                                        : std::string(),
+                                      number(r.left.distanceCm),
+                                      number(r.right.distanceCm),
+                                      r.dropped};
         for (std::size_t i = 0; i < std::size(fields); ++i)
             out << (i ? "," : "") << csvField(fields[i]);
         out << "\n";
@@ -108,9 +111,9 @@ void writeCsv(std::ostream& out, const std::vector<history::HistoryEntry>& entri
 void writeText(std::ostream& out, const std::vector<history::HistoryEntry>& entries) {
     char line[256];
     std::snprintf(line, sizeof line,
-                  "%6s  %-24s  %-14s  %9s  %6s  %5s  %9s  %9s  %-12s  %7s  %-8s  %s\n", "id",
-                  "time (UTC)", "status", "distance", "+-", "pairs", "left px", "right px", "model",
-                  "latency", "config", "sent");
+                  "%6s  %-24s  %-14s  %9s  %6s  %5s  %9s  %9s  %7s  %7s  %-12s  %7s  %-8s  %s\n",
+                  "id", "time (UTC)", "status", "distance", "+-", "pairs", "left px", "right px",
+                  "left cm", "right cm", "model", "latency", "config", "sent");
     out << line;
     for (const auto& e : entries) {
         const history::HistoryRecord& r = e.record;
@@ -118,12 +121,14 @@ void writeText(std::ostream& out, const std::vector<history::HistoryEntry>& entr
         const std::string pairs = std::to_string(r.measured) + "/" + std::to_string(r.pairs);
         const std::string latency = r.latencyMs ? fixedOrDash(r.latencyMs, 0) + " ms" : "-";
         std::snprintf(line, sizeof line,
-                      "%6lld  %-24s  %-14s  %9s  %6s  %5s  %9s  %9s  %-12s  %7s  %-8.8s  %s\n",
+                      "%6lld  %-24s  %-14s  %9s  %6s  %5s  %9s  %9s  %7s  %7s  %-12s  %7s  "
+                      "%-8.8s  %s\n",
                       static_cast<long long>(e.id), e.timeUtc.c_str(), r.status.c_str(),
                       distance.c_str(), fixedOrDash(r.stderrCm, 2).c_str(), pairs.c_str(),
                       fixedOrDash(r.left.area, 0).c_str(), fixedOrDash(r.right.area, 0).c_str(),
-                      r.model.c_str(), latency.c_str(), e.configSha256.c_str(),
-                      e.publishedUnixMs ? "yes" : "no");
+                      fixedOrDash(r.left.distanceCm, 2).c_str(),
+                      fixedOrDash(r.right.distanceCm, 2).c_str(), r.model.c_str(), latency.c_str(),
+                      e.configSha256.c_str(), e.publishedUnixMs ? "yes" : "no");
         out << line;
     }
 }

@@ -41,7 +41,7 @@ double rounded(double x, int decimals) {
     return std::round(x * scale) / scale;
 }
 
-Json sideJson(const vision::Detection& side) {
+Json sideJson(const vision::Detection& side, std::optional<double> distanceCm) {
     Json j;
     if (side.blob) {
         j["area"] = side.blob->area;
@@ -53,6 +53,7 @@ Json sideJson(const vision::Detection& side) {
         j["cy"] = nullptr;
     }
     j["status"] = toString(ranging::fromTarget(side.status));
+    j["distance_cm"] = distanceCm ? Json(rounded(*distanceCm, 3)) : Json(nullptr);
     return j;
 }
 
@@ -61,8 +62,9 @@ Json pairJson(const ranging::PairReading& pair, std::optional<double> actualCm) 
     j["status"] = toString(pair.status);
     j["distance_cm"] = pair.distanceCm ? Json(rounded(*pair.distanceCm, 3)) : Json(nullptr);
     j["area_mean"] = rounded(pair.areaMean, 1);
-    j["left"] = sideJson(pair.left);
-    j["right"] = sideJson(pair.right);
+    j["left"] = sideJson(pair.left, pair.leftCm);
+    j["right"] = sideJson(pair.right, pair.rightCm);
+    j["dropped"] = pair.dropped;
     const bool measured = pair.distanceCm.has_value();
     j["method"] = measured ? Json(pair.method) : Json(nullptr);
     j["uncertainty_cm"] = measured && std::isfinite(pair.uncertaintyCm)
@@ -105,6 +107,10 @@ std::string pairText(const ranging::PairReading& pair, std::optional<double> act
     s += "  " + std::string(toString(pair.status));
     if (pair.distanceCm)
         s += "  [" + pair.method + "]";
+    for (const std::string& m : pair.dropped)
+        s += "  dropped " + m;
+    if (pair.status == ranging::Status::Inconsistent && pair.leftCm && pair.rightCm)
+        s += "  (cameras " + fixed(*pair.leftCm, 2) + " / " + fixed(*pair.rightCm, 2) + " cm)";
     auto side = [](const vision::Detection& d) {
         return d.blob ? fixed(d.blob->area, 0) + " px"
                       : std::string(toString(ranging::fromTarget(d.status)));
@@ -137,10 +143,12 @@ std::vector<TableRow> tableRows(std::span<const Row> rows, const ranging::Distan
         t.pairs = group.size();
         std::vector<ranging::PairReading> pairs;
         std::vector<double> distances, lefts, rights, lxs, lys, rxs, rys;
+        std::size_t inconsistent = 0;
         for (const Row* r : group) {
             pairs.push_back(r->pair);
             if (!r->pair.distanceCm)
                 continue;
+            inconsistent += r->pair.status == ranging::Status::Inconsistent ? 1 : 0;
             distances.push_back(*r->pair.distanceCm);
             const vision::Blob& l = *r->pair.left.blob;
             const vision::Blob& rt = *r->pair.right.blob;
@@ -180,6 +188,8 @@ std::vector<TableRow> tableRows(std::span<const Row> rows, const ranging::Distan
             t.standardErrorCm = spread.standardError;
         t.status = model.span().contains(*t.distanceCm) ? ranging::Status::Ok
                                                         : ranging::Status::OutOfRange;
+        if (2 * inconsistent > distances.size())
+            t.status = ranging::Status::Inconsistent; // most of its pairs are
         return t;
     };
 

@@ -100,8 +100,10 @@ int report(const ReportOptions& opt, Streams io) {
         io.err << "rangefinder report: " << settings.error() << "\n";
         return kBadConfig;
     }
-    const ranging::AreaCubicModel model(ranging::Cubic{settings->ranging.cubic},
-                                        settings->ranging.span);
+    const ranging::AreaCubicModel model(
+        ranging::Cubic{settings->ranging.cubic}, settings->ranging.span, "thesis_cubic",
+        ranging::AreaSource::Centre, ranging::kThesisRelativeUncertainty,
+        ranging::ConsistencyRule{settings->ranging.consistencySigma});
     auto measured = measureDataset(opt.dataset, model, settings->vision);
     if (!measured) {
         io.err << "rangefinder report: " << measured.error() << "\n";

@@ -24,8 +24,9 @@ struct RangingSettings {
     ranging::DistanceRange span;                           // the calibrated range, cm
     std::array<double, 4> cubic = ranging::kThesisCubic.c; // area(x) = c0 + c1 x + c2 x^2 + c3 x^3
     std::string profile; // a calibration profile (TOML); empty: the cubic above
-    ranging::AreaFit areaFit = ranging::AreaFit::Pinhole; // with a profile: which area fit
-    ranging::Methods methods = ranging::Methods::All;     // with a profile: which methods
+    ranging::AreaFit areaFit = ranging::AreaFit::Pinhole;        // with a profile: which area fit
+    ranging::Methods methods = ranging::Methods::All;            // with a profile: which methods
+    double consistencySigma = ranging::kDefaultConsistencySigma; // ranging/consistency.h
 };
 
 struct HistorySettings {

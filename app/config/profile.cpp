@@ -408,7 +408,9 @@ tl::expected<std::unique_ptr<ranging::DistanceModel>, std::string> makeModel(con
     if (r.profile.empty()) {
         if (r.methods != ranging::Methods::All)
             return tl::unexpected(where + "ranging.methods other than \"all\" needs a profile");
-        return std::make_unique<ranging::AreaCubicModel>(ranging::Cubic{r.cubic}, r.span);
+        return std::make_unique<ranging::AreaCubicModel>(
+            ranging::Cubic{r.cubic}, r.span, "thesis_cubic", ranging::AreaSource::Centre,
+            ranging::kThesisRelativeUncertainty, ranging::ConsistencyRule{r.consistencySigma});
     }
     std::filesystem::path path = r.profile;
     if (path.is_relative() && !config.source.empty())
@@ -416,7 +418,8 @@ tl::expected<std::unique_ptr<ranging::DistanceModel>, std::string> makeModel(con
     auto profile = readProfile(path);
     if (!profile)
         return tl::unexpected(where + profile.error());
-    auto model = ranging::makeCalibratedModel(profile->area, profile->stereo, r.areaFit, r.methods);
+    auto model = ranging::makeCalibratedModel(profile->area, profile->stereo, r.areaFit, r.methods,
+                                              ranging::ConsistencyRule{r.consistencySigma});
     if (!model)
         return tl::unexpected(where + path.string() + ": " + model.error());
     return std::move(*model);

@@ -54,6 +54,10 @@ void describe(Config& c, Binder& b) {
                                             {"area", ranging::Methods::Area},
                                             {"stereo", ranging::Methods::Stereo}},
                   "with a profile: the methods fused by their variances");
+    b.number("consistency_sigma", c.ranging.consistencySigma, 0.5, 100,
+             "two cameras' (or methods') distances further apart than this many combined sigmas\n"
+             "disagree: a method the majority disagrees with is left out, and without a\n"
+             "majority the reading is \"inconsistent\"");
 
     appliance::ApplianceSettings& a = c.appliance;
     b.section("measure", "What a press of the trigger does.");

@@ -36,7 +36,7 @@ history::HistoryRecord toRecord(const appliance::Completed& done, std::int64_t u
         double lx = 0, ly = 0, rx = 0, ry = 0;
         std::size_t n = 0;
         for (const appliance::Sample& s : done.samples)
-            if (s.pair.distanceCm) {
+            if (s.pair.distanceCm && s.pair.status != ranging::Status::Inconsistent) {
                 lx += s.pair.left.blob->centroid.x;
                 ly += s.pair.left.blob->centroid.y;
                 rx += s.pair.right.blob->centroid.x;
@@ -55,6 +55,11 @@ history::HistoryRecord toRecord(const appliance::Completed& done, std::int64_t u
         rec.skewMs = core::inMilliseconds(*skew);
     rec.latencyMs = latencyMs;
     rec.model = done.method;
+    rec.dropped = r.dropped;
+    if (r.leftCm.n > 0)
+        rec.left.distanceCm = r.leftCm.mean;
+    if (r.rightCm.n > 0)
+        rec.right.distanceCm = r.rightCm.mean;
     rec.config = config;
     return rec;
 }

@@ -64,6 +64,13 @@ CREATE INDEX readings_by_time ON readings(unix_ms);
 ALTER TABLE readings ADD COLUMN published_unix_ms INTEGER;
 CREATE INDEX readings_unpublished ON readings(id) WHERE published_unix_ms IS NULL;
 )sql",
+    // The consistency rule (ranging/consistency.h): each camera's own distance, kept for an
+    // inconsistent reading, and the methods a reading left out. NULL and '' before.
+    R"sql(
+ALTER TABLE readings ADD COLUMN left_distance_cm REAL;
+ALTER TABLE readings ADD COLUMN right_distance_cm REAL;
+ALTER TABLE readings ADD COLUMN dropped TEXT NOT NULL DEFAULT '';
+)sql",
 };
 
 // Followed by the published column (or NULL before schema version 2) and kSelectFrom.
@@ -71,6 +78,9 @@ constexpr const char* kSelectEntry =
     "SELECT r.id, r.time_utc, c.sha256, r.unix_ms, r.status, r.distance_cm, r.stddev_cm,"
     " r.stderr_cm, r.pairs, r.measured, r.left_area, r.left_cx, r.left_cy, r.right_area,"
     " r.right_cx, r.right_cy, r.model, r.latency_ms, r.skew_ms, c.text, ";
+// Followed by kSelectFrom: the columns of schema version 3, or NULLs before.
+constexpr const char* kSelectConsistency = ", r.left_distance_cm, r.right_distance_cm, r.dropped";
+constexpr const char* kNoConsistency = ", NULL, NULL, ''";
 constexpr const char* kSelectFrom = " FROM readings r JOIN configs c ON c.id = r.config_id ";
 
 const char* codeName(int code) {
@@ -155,14 +165,15 @@ HistoryEntry entryOfRow(sqlite3_stmt* s) {
     r.stderrCm = columnReal(s, 7);
     r.pairs = sqlite3_column_int64(s, 8);
     r.measured = sqlite3_column_int64(s, 9);
-    r.left = {columnReal(s, 10), columnReal(s, 11), columnReal(s, 12)};
-    r.right = {columnReal(s, 13), columnReal(s, 14), columnReal(s, 15)};
+    r.left = {columnReal(s, 10), columnReal(s, 11), columnReal(s, 12), columnReal(s, 21)};
+    r.right = {columnReal(s, 13), columnReal(s, 14), columnReal(s, 15), columnReal(s, 22)};
     r.model = columnText(s, 16);
     r.latencyMs = columnReal(s, 17);
     r.skewMs = columnReal(s, 18);
     r.config = columnText(s, 19);
     if (sqlite3_column_type(s, 20) != SQLITE_NULL)
         e.publishedUnixMs = sqlite3_column_int64(s, 20);
+    r.dropped = columnText(s, 23);
     return e;
 }
 
@@ -367,8 +378,9 @@ tl::expected<std::int64_t, HistoryError> History::insert(const HistoryRecord& r)
                            "INSERT INTO readings(time_utc, unix_ms, status, distance_cm,"
                            " stddev_cm, stderr_cm, pairs, measured, left_area, left_cx,"
                            " left_cy, right_area, right_cx, right_cy, model, latency_ms,"
-                           " skew_ms, config_id) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9,"
-                           " ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)"},
+                           " skew_ms, config_id, left_distance_cm, right_distance_cm,"
+                           " dropped) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11,"
+                           " ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21)"},
              }) {
             auto prepared = prepare(sql);
             if (!prepared)
@@ -412,6 +424,9 @@ tl::expected<std::int64_t, HistoryError> History::insert(const HistoryRecord& r)
     bindReal(s, 16, r.latencyMs);
     bindReal(s, 17, r.skewMs);
     sqlite3_bind_int64(s, 18, configId);
+    bindReal(s, 19, r.left.distanceCm);
+    bindReal(s, 20, r.right.distanceCm);
+    bindText(s, 21, r.dropped);
     if (const int rc = sqlite3_step(s); rc != SQLITE_DONE)
         return tl::unexpected(error(rc, "cannot store the reading"));
     return sqlite3_last_insert_rowid(db_.get());
@@ -448,8 +463,9 @@ tl::expected<std::vector<HistoryEntry>, HistoryError> History::select(sqlite3_st
 
 std::string History::selectEntry() const {
     // A version 1 history (read-only, not migrated) has no outbox column: nothing was sent.
+    // Nor the consistency columns before version 3.
     return std::string(kSelectEntry) + (schemaVersion_ >= 2 ? "r.published_unix_ms" : "NULL") +
-           kSelectFrom;
+           (schemaVersion_ >= 3 ? kSelectConsistency : kNoConsistency) + kSelectFrom;
 }
 
 tl::expected<std::vector<HistoryEntry>, HistoryError>

@@ -23,7 +23,7 @@ std::filesystem::path defaultPath();
 
 // The schema version this build writes (PRAGMA user_version).
 // Version 2 added the outbox marking (readings.published_unix_ms).
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 // The oldest version openReadOnly still reads (its readings show as not sent).
 inline constexpr int kOldestReadableVersion = 1;
 

@@ -16,6 +16,7 @@ Json sideJson(const SideRecord& side) {
     j["area"] = optionalJson(side.area);
     j["cx"] = optionalJson(side.cx);
     j["cy"] = optionalJson(side.cy);
+    j["distance_cm"] = optionalJson(side.distanceCm);
     return j;
 }
 
@@ -36,6 +37,7 @@ nlohmann::ordered_json entryJson(const HistoryEntry& e) {
     j["left"] = sideJson(r.left);
     j["right"] = sideJson(r.right);
     j["model"] = r.model;
+    j["dropped"] = r.dropped;
     j["latency_ms"] = optionalJson(r.latencyMs);
     j["skew_ms"] = optionalJson(r.skewMs);
     j["config_sha256"] = e.configSha256;

@@ -12,6 +12,9 @@ namespace rangefinder::history {
 struct SideRecord {
     std::optional<double> area; // px
     std::optional<double> cx, cy;
+    // The camera's own distance (its area alone through the model), mean over the pairs; kept
+    // for an inconsistent reading too, which has no distance of its own.
+    std::optional<double> distanceCm;
 };
 
 // What the daemon hands the store for one reading. Non-finite numbers are stored as NULL.
@@ -25,6 +28,7 @@ struct HistoryRecord {
     std::int64_t measured = 0;      // pairs that gave a distance
     SideRecord left, right;
     std::string model;               // the model or method name, e.g. "area_cubic"
+    std::string dropped;             // methods the agreeing majority left out, joined by '+'
     std::optional<double> latencyMs; // press -> result
     std::optional<double> skewMs;    // time between the two frames of a pair
     std::string config;              // the config text that produced it (stored once per text)

@@ -7,13 +7,25 @@
 namespace rangefinder::ranging {
 
 AreaCubicModel::AreaCubicModel(Cubic cubic, DistanceRange span, std::string_view name,
-                               AreaSource source, double relativeUncertainty)
+                               AreaSource source, double relativeUncertainty, ConsistencyRule rule)
     : cubic_(cubic), span_(span), name_(name), source_(source),
-      relativeUncertainty_(relativeUncertainty) {}
+      relativeUncertainty_(relativeUncertainty), rule_(rule) {}
 
 Estimate AreaCubicModel::estimate(const vision::Blob& left, const vision::Blob& right) const {
-    return Estimate::single(name_, distanceForArea(areaOf(source_, left, right)),
-                            relativeUncertainty_, span_);
+    Estimate e = Estimate::single(name_, distanceForArea(areaOf(source_, left, right)),
+                                  relativeUncertainty_, span_, tiltTerm(source_, left, right));
+    if (source_ != AreaSource::Right)
+        e.leftCm = distanceForArea(left.area);
+    if (source_ != AreaSource::Left)
+        e.rightCm = distanceForArea(right.area);
+    if (source_ != AreaSource::Centre || !e.distanceCm || !e.leftCm || !e.rightCm)
+        return e; // one camera's area without a root is far outside the span: out_of_range
+    const MethodEstimate cameras[2] = {
+        Estimate::single("left", e.leftCm, relativeUncertainty_, span_, tiltTerm(left)).methods[0],
+        Estimate::single("right", e.rightCm, relativeUncertainty_, span_, tiltTerm(right))
+            .methods[0]};
+    e.consistent = rule_.check(cameras).consistent;
+    return e;
 }
 
 std::optional<double> AreaCubicModel::distanceForArea(double area) const {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/ranging/area_source.h"
+#include "app/ranging/consistency.h"
 #include "app/ranging/model.h"
 #include "app/ranging/polynomial.h"
 
@@ -20,16 +21,19 @@ inline constexpr double kThesisRelativeUncertainty = 0.0041;
 class AreaCubicModel final : public DistanceModel {
 public:
     // `relativeUncertainty`: one standard deviation of a pair's distance as a fraction of it
-    // (a fit's RMS residual).
+    // (a fit's RMS residual). `rule` tests the two cameras' own distances against each other
+    // when the model reads the centre camera.
     explicit AreaCubicModel(Cubic cubic = kThesisCubic, DistanceRange span = {},
                             std::string_view name = "thesis_cubic",
                             AreaSource source = AreaSource::Centre,
-                            double relativeUncertainty = kThesisRelativeUncertainty);
+                            double relativeUncertainty = kThesisRelativeUncertainty,
+                            ConsistencyRule rule = {});
 
     std::string_view name() const override { return name_; }
     DistanceRange span() const override { return span_; }
 
-    // The area of `source`, then distanceForArea.
+    // The area of `source`, then distanceForArea. Each camera's own distance too (leftCm,
+    // rightCm); for the centre camera they must agree by the rule, or it is not consistent.
     Estimate estimate(const vision::Blob& left, const vision::Blob& right) const override;
 
     // The root of cubic(x) == area; when the cubic has several real roots (a fitted one
@@ -45,6 +49,7 @@ private:
     std::string name_;
     AreaSource source_;
     double relativeUncertainty_;
+    ConsistencyRule rule_;
 };
 
 } // namespace rangefinder::ranging

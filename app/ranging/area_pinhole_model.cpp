@@ -27,8 +27,13 @@ AreaPinholeModel::AreaPinholeModel(PinholeFit fit, DistanceRange span, std::stri
       relativeUncertainty_(relativeUncertainty) {}
 
 Estimate AreaPinholeModel::estimate(const vision::Blob& left, const vision::Blob& right) const {
-    return Estimate::single(name_, fit_.distanceFor(areaOf(source_, left, right)),
-                            relativeUncertainty_, span_);
+    Estimate e = Estimate::single(name_, fit_.distanceFor(areaOf(source_, left, right)),
+                                  relativeUncertainty_, span_, tiltTerm(source_, left, right));
+    if (source_ == AreaSource::Left)
+        e.leftCm = e.distanceCm;
+    else if (source_ == AreaSource::Right)
+        e.rightCm = e.distanceCm;
+    return e;
 }
 
 } // namespace rangefinder::ranging

@@ -18,11 +18,30 @@ double floorUncertainty(const FitResiduals& r) {
     return std::max(r.rmsPct / 100, 1e-4);
 }
 
+// The weighted mean of `used` (weights 1 / sigma^2) into `e`, its sigma widened by the Birge
+// ratio when they scatter more than their sigmas say.
+void combineByVariance(const std::vector<const MethodEstimate*>& used, Estimate& e) {
+    double sumW = 0, sumWd = 0;
+    for (const MethodEstimate* m : used) {
+        const double w = 1 / (m->uncertaintyCm * m->uncertaintyCm);
+        sumW += w;
+        sumWd += w * m->distanceCm;
+        e.method += (e.method.empty() ? "" : "+") + m->method;
+    }
+    const double d = sumWd / sumW;
+    double chi2 = 0;
+    for (const MethodEstimate* m : used)
+        chi2 += std::pow((m->distanceCm - d) / m->uncertaintyCm, 2);
+    const double birge = used.size() > 1 ? std::sqrt(chi2 / double(used.size() - 1)) : 1.0;
+    e.distanceCm = d;
+    e.uncertaintyCm = std::max(1.0, birge) / std::sqrt(sumW);
+}
+
 } // namespace
 
 FusedModel::FusedModel(std::vector<FusionPart> parts, std::string name,
-                       std::optional<cv::Size> imageSize)
-    : parts_(std::move(parts)), name_(std::move(name)), imageSize_(imageSize) {}
+                       std::optional<cv::Size> imageSize, ConsistencyRule rule)
+    : parts_(std::move(parts)), name_(std::move(name)), imageSize_(imageSize), rule_(rule) {}
 
 DistanceRange FusedModel::span() const {
     DistanceRange s{0, 0};
@@ -60,42 +79,50 @@ std::optional<std::string> FusedModel::frameSizeError(cv::Size size) const {
 
 Estimate FusedModel::estimate(const vision::Blob& left, const vision::Blob& right) const {
     Estimate e;
-    for (const FusionPart& p : parts_) {
+    bool partsConsistent = true;
+    std::vector<int> groups; // of each method: the area parts are one, each other part its own
+    for (std::size_t i = 0; i < parts_.size(); ++i) {
+        const FusionPart& p = parts_[i];
         if (p.discOnly && !(left.round && right.round))
             continue;
         const Estimate part = p.model->estimate(left, right);
+        partsConsistent = partsConsistent && part.consistent;
+        e.leftCm = e.leftCm ? e.leftCm : part.leftCm;
+        e.rightCm = e.rightCm ? e.rightCm : part.rightCm;
         for (const MethodEstimate& m : part.methods)
-            if (std::isfinite(m.uncertaintyCm) && m.uncertaintyCm > 0)
+            if (std::isfinite(m.uncertaintyCm) && m.uncertaintyCm > 0) {
                 e.methods.push_back(m);
+                groups.push_back(p.discOnly ? -1 : static_cast<int>(i));
+            }
     }
     if (e.methods.empty())
         return e;
-    e.inSpan = std::any_of(e.methods.begin(), e.methods.end(),
-                           [](const MethodEstimate& m) { return m.inSpan; });
-    double sumW = 0, sumWd = 0;
+    // Every method is tested, also one outside its span (with its extrapolation term): the
+    // agreeing majority is what is right, and of it the methods inside their spans (all of it
+    // when none is) are combined.
+    const ConsistencyVerdict verdict = rule_.check(e.methods, groups);
+    e.consistent = partsConsistent && verdict.consistent;
     std::vector<const MethodEstimate*> used;
-    for (const MethodEstimate& m : e.methods) {
-        if (e.inSpan && !m.inSpan)
-            continue;
-        const double w = 1 / (m.uncertaintyCm * m.uncertaintyCm);
-        sumW += w;
-        sumWd += w * m.distanceCm;
-        used.push_back(&m);
-        e.method += (e.method.empty() ? "" : "+") + m.method;
+    if (verdict.consistent) {
+        for (const std::size_t i : verdict.kept)
+            used.push_back(&e.methods[i]);
+        for (const std::size_t i : verdict.dropped)
+            e.dropped.push_back(e.methods[i].method);
+    } else {
+        for (const MethodEstimate& m : e.methods)
+            used.push_back(&m);
     }
-    const double d = sumWd / sumW;
-    double chi2 = 0;
-    for (const MethodEstimate* m : used)
-        chi2 += std::pow((m->distanceCm - d) / m->uncertaintyCm, 2);
-    const double birge = used.size() > 1 ? std::sqrt(chi2 / double(used.size() - 1)) : 1.0;
-    e.distanceCm = d;
-    e.uncertaintyCm = std::max(1.0, birge) / std::sqrt(sumW);
+    e.inSpan = std::any_of(used.begin(), used.end(), [](const auto* m) { return m->inSpan; });
+    if (e.inSpan)
+        std::erase_if(used, [](const auto* m) { return !m->inSpan; });
+    combineByVariance(used, e);
     return e;
 }
 
 tl::expected<std::unique_ptr<DistanceModel>, std::string>
 makeCalibratedModel(const std::optional<AreaCalibration>& area,
-                    const std::optional<StereoCalibration>& stereo, AreaFit fit, Methods methods) {
+                    const std::optional<StereoCalibration>& stereo, AreaFit fit, Methods methods,
+                    ConsistencyRule rule) {
     std::vector<FusionPart> parts;
     std::optional<cv::Size> imageSize;
     if (methods != Methods::Stereo) {
@@ -126,7 +153,7 @@ makeCalibratedModel(const std::optional<AreaCalibration>& area,
             case AreaFit::CentreCubic:
                 add(std::make_unique<AreaCubicModel>(
                     area->cubicCentre.cubic, area->span, "cubic_centre", AreaSource::Centre,
-                    floorUncertainty(area->cubicCentre.residuals)));
+                    floorUncertainty(area->cubicCentre.residuals), rule));
                 break;
             }
         }
@@ -141,7 +168,7 @@ makeCalibratedModel(const std::optional<AreaCalibration>& area,
     if (parts.empty())
         return tl::unexpected(
             std::string("the profile has neither area fits nor a stereo calibration"));
-    return std::make_unique<FusedModel>(std::move(parts), "fused", imageSize);
+    return std::make_unique<FusedModel>(std::move(parts), "fused", imageSize, rule);
 }
 
 } // namespace rangefinder::ranging

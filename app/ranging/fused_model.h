@@ -11,6 +11,7 @@
 #include <tl/expected.hpp>
 
 #include "app/ranging/area_fit.h"
+#include "app/ranging/consistency.h"
 #include "app/ranging/model.h"
 #include "app/ranging/stereo_calibration.h"
 
@@ -21,14 +22,19 @@ struct FusionPart {
     bool discOnly = false; // an area model: only for a target that passed the roundness check
 };
 
-// Each part answers for itself; the answers of the parts inside their spans (all of them when
-// none is) are combined with weights 1 / sigma^2. When they disagree by more than their
-// sigmas say (reduced chi-square above 1), the combined sigma is widened by its square root
-// (Birge's ratio), so the uncertainty stays honest when one method is off.
+// Each part answers for itself; the answers are first tested against each other by `rule`
+// (consistency.h; outside its span a method has an extrapolation term), the area parts
+// (discOnly) counting as one group: a method the agreeing majority disagrees with is left out
+// and named (Estimate::dropped); without such a majority (two area methods against stereo are
+// none) the estimate is not consistent (and combines them all). Of the methods kept, those
+// inside their spans (all of them when none is) are combined with weights 1 / sigma^2. When they
+// still scatter by more than their sigmas say (reduced chi-square above 1), the combined sigma is
+// widened by its square root (Birge's ratio), so the uncertainty stays honest.
 class FusedModel final : public DistanceModel {
 public:
     explicit FusedModel(std::vector<FusionPart> parts, std::string name = "fused",
-                        std::optional<cv::Size> imageSize = std::nullopt);
+                        std::optional<cv::Size> imageSize = std::nullopt,
+                        ConsistencyRule rule = {});
 
     std::string_view name() const override { return name_; }
     DistanceRange span() const override; // the nearest to the farthest any part covers
@@ -41,6 +47,7 @@ private:
     std::vector<FusionPart> parts_;
     std::string name_;
     std::optional<cv::Size> imageSize_;
+    ConsistencyRule rule_;
 };
 
 enum class AreaFit {
@@ -53,10 +60,11 @@ enum class Methods { All, Area, Stereo };
 
 // The model a profile describes: the chosen area fit (each camera turned into a distance
 // before they are combined, unless CentreCubic) and the stereo triangulation, fused. An error
-// when `methods` asks for a part the profile does not have.
+// when `methods` asks for a part the profile does not have. `rule` tests the methods (and a
+// centre cubic's two cameras) against each other.
 tl::expected<std::unique_ptr<DistanceModel>, std::string>
 makeCalibratedModel(const std::optional<AreaCalibration>& area,
                     const std::optional<StereoCalibration>& stereo, AreaFit fit = AreaFit::Pinhole,
-                    Methods methods = Methods::All);
+                    Methods methods = Methods::All, ConsistencyRule rule = {});
 
 } // namespace rangefinder::ranging

@@ -24,12 +24,20 @@ struct DistanceRange {
     bool contains(double cm) const { return cm >= minCm && cm <= maxCm; }
 };
 
+// A method's model term outside its span: this fraction of the distance beyond it (a fit's
+// error grows with the extrapolation: 0.13 cm at 25 cm for a 26.25 cm span, 10 cm at 150 cm
+// for one ending at 48.75 cm).
+inline constexpr double kExtrapolationTerm = 0.1;
+
 // What one method (one camera's area fit, stereo triangulation, ...) says about a pair.
 struct MethodEstimate {
     std::string method;       // "pinhole_left", "stereo", ...
     double distanceCm = 0;    // also outside the span: the flag says so
     double uncertaintyCm = 0; // one standard deviation of this pair's distance
     bool inSpan = false;      // within the distances the method was calibrated on
+    // What the method cannot see, as a distance error (area: the disc's tilt; stereo: the
+    // disparity's quantisation): added to the sigma when methods are tested against each other.
+    double modelTermCm = 0;
 };
 
 // A model's answer for one pair.
@@ -39,10 +47,19 @@ struct Estimate {
     bool inSpan = false;                 // the answer comes from methods inside their spans
     std::string method;                  // the methods combined, joined by '+'
     std::vector<MethodEstimate> methods; // every method that answered, used or not
+    // Each camera's own distance (its area alone through the model), when the model has one.
+    std::optional<double> leftCm, rightCm;
+    // False when the methods (or the two cameras) disagree beyond what their uncertainties
+    // allow and no majority of them agrees (consistency.h): the status is then inconsistent.
+    bool consistent = true;
+    std::vector<std::string> dropped; // methods left out because the majority disagreed
 
-    // The answer of a model of one method: `distanceCm` with `relativeUncertainty` of it.
+    // The answer of a model of one method: `distanceCm` with `relativeUncertainty` of it, and
+    // `relativeModelTerm` of it as the method's model term, with kExtrapolationTerm of the
+    // distance outside the span added (in quadrature).
     static Estimate single(std::string_view method, std::optional<double> distanceCm,
-                           double relativeUncertainty, const DistanceRange& span);
+                           double relativeUncertainty, const DistanceRange& span,
+                           double relativeModelTerm = 0);
 };
 
 class CameraIntrinsics;

@@ -59,13 +59,16 @@ PairReading measurePair(const vision::Detection& left, const vision::Detection& 
     Estimate e = model.estimate(*left.blob, *right.blob);
     r.distanceCm = e.distanceCm;
     r.methods = std::move(e.methods);
+    r.leftCm = e.leftCm;
+    r.rightCm = e.rightCm;
     if (!r.distanceCm) {
         r.status = Status::OutOfRange; // no real root: far outside anything calibrated
         return r;
     }
     r.uncertaintyCm = e.uncertaintyCm;
     r.method = std::move(e.method);
-    r.status = e.inSpan ? Status::Ok : Status::OutOfRange;
+    r.dropped = std::move(e.dropped);
+    r.status = !e.consistent ? Status::Inconsistent : e.inSpan ? Status::Ok : Status::OutOfRange;
     r.size = pairSize(*left.blob, *right.blob, model, *r.distanceCm);
     return r;
 }
@@ -74,11 +77,17 @@ Reading combine(std::span<const PairReading> pairs, const DistanceModel& model,
                 std::optional<std::size_t> minMeasured) {
     Reading reading;
     reading.pairs = pairs.size();
-    std::vector<double> distances, leftAreas, rightAreas, widths, heights;
+    std::vector<double> distances, leftAreas, rightAreas, widths, heights, lefts, rights;
     double sumVariance = 0;
     std::map<Status, std::size_t> failures;
     for (const PairReading& p : pairs) {
-        if (p.distanceCm) {
+        if (p.leftCm)
+            lefts.push_back(*p.leftCm);
+        if (p.rightCm)
+            rights.push_back(*p.rightCm);
+        if (p.distanceCm && p.status != Status::Inconsistent) {
+            for (const std::string& d : p.dropped)
+                addMethods(reading.dropped, d);
             distances.push_back(*p.distanceCm);
             leftAreas.push_back(p.left.blob->area);
             rightAreas.push_back(p.right.blob->area);
@@ -96,6 +105,8 @@ Reading combine(std::span<const PairReading> pairs, const DistanceModel& model,
         }
     }
     reading.measured = distances.size();
+    reading.leftCm = summarize(lefts);
+    reading.rightCm = summarize(rights);
     const std::size_t needed =
         minMeasured.value_or(std::max<std::size_t>(1, (pairs.size() + 1) / 2));
     if (reading.measured > 0 && reading.measured >= needed) {
@@ -113,6 +124,7 @@ Reading combine(std::span<const PairReading> pairs, const DistanceModel& model,
         return reading;
     }
     reading.method.clear();
+    reading.dropped.clear();
     reading.shape.reset();
     std::size_t best = 0;
     for (const auto& [status, count] : failures)

@@ -8,12 +8,13 @@
 namespace rangefinder::ranging {
 namespace {
 
-constexpr std::array<std::pair<Status, std::string_view>, 7> kWords{{
+constexpr std::array<std::pair<Status, std::string_view>, 8> kWords{{
     {Status::Ok, "ok"},
     {Status::NoTarget, "no_target"},
     {Status::TargetCutOff, "target_cut_off"},
     {Status::NotRound, "not_round"},
     {Status::OutOfRange, "out_of_range"},
+    {Status::Inconsistent, "inconsistent"},
     {Status::CameraMissing, "camera_missing"},
     {Status::BadInput, "bad_input"},
 }};
@@ -21,14 +22,16 @@ constexpr std::array<std::pair<Status, std::string_view>, 7> kWords{{
 int rank(Status s) {
     switch (s) {
     case Status::BadInput:
-        return 6;
+        return 7;
     case Status::CameraMissing:
-        return 5;
+        return 6;
     case Status::TargetCutOff:
-        return 4;
+        return 5;
     case Status::NotRound:
-        return 3;
+        return 4;
     case Status::NoTarget:
+        return 3;
+    case Status::Inconsistent:
         return 2;
     case Status::OutOfRange:
         return 1;

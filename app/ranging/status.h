@@ -15,11 +15,13 @@ enum class Status {
     TargetCutOff,
     NotRound,
     OutOfRange,
+    Inconsistent, // measured, but the cameras (or the methods) disagree: consistency.h
     CameraMissing,
     BadInput,
 };
 
-std::string_view toString(Status status); // "ok", "no_target", "target_cut_off", ...
+std::string_view
+toString(Status status); // "ok", "no_target", "target_cut_off", "inconsistent", ...
 std::optional<Status> statusFromString(std::string_view word);
 Status fromTarget(vision::TargetStatus status);
 

@@ -108,7 +108,9 @@ Estimate StereoModel::estimate(const vision::Blob& left, const vision::Blob& rig
     const double scaleSigma = 0.5 * (cl.sigma[0] / cl.fx() + cr.sigma[0] / cr.fx());
     const double baselineCm = calibration_.baselineMm() / 10;
     const double sigma = std::hypot(z * z / baselineCm * disparitySigma, z * scaleSigma);
-    return Estimate::single("stereo", z, sigma / z, calibration_.span);
+    // The model term: the disparity's quantisation, what the sub-pixel centres resolve.
+    const double quantum = kDisparityQuantumPx * 2 / (cl.fx() + cr.fx());
+    return Estimate::single("stereo", z, sigma / z, calibration_.span, z / baselineCm * quantum);
 }
 
 } // namespace rangefinder::ranging

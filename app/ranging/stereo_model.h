@@ -27,6 +27,10 @@ struct CentreView {
 std::optional<CentreView> centreView(const vision::Blob& blob, const CameraIntrinsics& camera,
                                      const cv::Vec3d& normal = {0, 0, 1});
 
+// The disparity a sub-pixel centre resolves, in pixels: stereo's model term (consistency.h),
+// z^2 / (f B) of it.
+inline constexpr double kDisparityQuantumPx = 0.1;
+
 class StereoModel final : public DistanceModel {
 public:
     explicit StereoModel(StereoCalibration calibration);

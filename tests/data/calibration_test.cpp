@@ -156,6 +156,79 @@ TEST(StereoOnDifferentCameras, IsWithinOnePercentTo100AndTwoPercentTo200Centimet
     expectStereoAccuracy("stereo_mixed", Profiles::get().mixed);
 }
 
+// What the consistency rule made of every pair of `dataset` under a profile's `methods`.
+struct Verdicts {
+    std::size_t pairs = 0, ok = 0, inconsistent = 0, withDropped = 0;
+    std::size_t okOff = 0; // ok, but more than `offPct` off
+    double okMaxPct = 0;
+};
+
+Verdicts verdictsOf(const std::string& dataset, const std::filesystem::path& profilePath,
+                    ranging::Methods methods, double offPct) {
+    const config::Profile p = profile(profilePath);
+    auto model = ranging::makeCalibratedModel(p.area, p.stereo, ranging::AreaFit::Pinhole, methods);
+    EXPECT_TRUE(model) << (model ? "" : model.error());
+    auto measured = model ? cli::measureDataset(dataDir(dataset), **model)
+                          : tl::expected<cli::MeasuredDataset, std::string>{};
+    EXPECT_TRUE(measured) << (measured ? "" : measured.error());
+    Verdicts v;
+    for (const cli::Row& r : measured ? measured->rows : std::vector<cli::Row>{}) {
+        ++v.pairs;
+        v.inconsistent += r.pair.status == ranging::Status::Inconsistent ? 1 : 0;
+        v.withDropped += r.pair.dropped.empty() ? 0 : 1;
+        if (r.pair.status != ranging::Status::Ok || !r.actualCm)
+            continue;
+        ++v.ok;
+        const double off = std::abs(ranging::errorPercent(*r.pair.distanceCm, *r.actualCm));
+        v.okMaxPct = std::max(v.okMaxPct, off);
+        v.okOff += off > offPct ? 1 : 0;
+    }
+    std::cout << dataset << " with " << profilePath.filename() << ": " << v.pairs << " pairs, "
+              << v.ok << " ok (worst " << v.okMaxPct << " %), " << v.inconsistent
+              << " inconsistent, " << v.withDropped << " with a method dropped\n";
+    return v;
+}
+
+// Issue 14: the identical rig's profile on the mixed rig's frames fused to 17 % off at 50 cm
+// and said ok. Now no pair of them is ok at a wrong distance.
+TEST(AProfileFromAnotherRig, IsNeverOkAtAWrongDistance) {
+    for (const char* dataset : {"exp3", "exp5"}) {
+        const Verdicts v = verdictsOf(dataset, Profiles::get().c270, ranging::Methods::All, 1.0);
+        EXPECT_GT(v.pairs, 0u);
+        EXPECT_EQ(v.okOff, 0u) << dataset;
+        EXPECT_GT(v.inconsistent, v.pairs / 2) << dataset;
+    }
+}
+
+// A rig measured with its own profile (exp5 is the rig chess_mixed was taken with) never trips
+// the rule.
+TEST(TheRigsOwnProfiles, NeverTripTheConsistencyRule) {
+    for (const auto& [dataset, profilePath] :
+         {std::pair{"exp2", Profiles::get().c270}, std::pair{"exp5", Profiles::get().mixed}}) {
+        const Verdicts v = verdictsOf(dataset, profilePath, ranging::Methods::All, 1.0);
+        EXPECT_GT(v.pairs, 0u);
+        EXPECT_EQ(v.inconsistent, 0u) << dataset;
+        EXPECT_EQ(v.withDropped, 0u) << dataset;
+        EXPECT_EQ(v.okOff, 0u) << dataset;
+    }
+}
+
+// Where the methods honestly disagree: exp3's and exp4's rigs are not the ones their
+// chessboards were taken with (exp4's cameras are knocked a degree, exp3's mixed pair is
+// exp5's before the knock), so stereo reads 10-25 % off; and on the stereo sets at 15-20 cm
+// both area methods read 27-31 cm. Such pairs are inconsistent, never ok at a wrong distance.
+TEST(AllMethodsTogether, AreNeverOkAtAWrongDistance) {
+    for (const auto& [dataset, profilePath, offPct] :
+         {std::tuple{"exp3", Profiles::get().mixed, 1.0},
+          std::tuple{"exp4", Profiles::get().c270, 1.0},
+          std::tuple{"stereo_c270", Profiles::get().c270, 2.0},
+          std::tuple{"stereo_mixed", Profiles::get().mixed, 2.0}}) {
+        const Verdicts v = verdictsOf(dataset, profilePath, ranging::Methods::All, offPct);
+        EXPECT_GT(v.pairs, 0u);
+        EXPECT_EQ(v.okOff, 0u) << dataset;
+    }
+}
+
 // The robot paper's Table I case. The thesis' three erosions take a 9 px tall board at 6 m
 // away entirely (and so measure nothing there); one leaves it, and is what this test uses.
 TEST(TheBoardAtTwoToSixMetres, MeasuresItsWidthWithinOnePointFivePercent) {

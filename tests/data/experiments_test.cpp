@@ -118,6 +118,38 @@ TEST(TheExp5Frames, ReadTooNearByTwelveToSeventeenPercentLikeTheThesis) {
     }
 }
 
+// The consistency rule (docs/method.md 6a): two identical cameras always agree...
+TEST(TheIdenticalCameraSets, NeverTripTheConsistencyRule) {
+    for (const char* name : {"exp1", "exp2", "exp4", "sample", "negatives"}) {
+        std::size_t measured = 0;
+        for (const cli::Row& r : measure(name).rows) {
+            SCOPED_TRACE(std::string(name) + " at " + std::to_string(r.actualCm.value_or(0)));
+            EXPECT_NE(r.pair.status, ranging::Status::Inconsistent)
+                << *r.pair.leftCm << " / " << *r.pair.rightCm << " cm";
+            measured += r.pair.leftCm && r.pair.rightCm ? 1 : 0;
+        }
+        EXPECT_GT(measured, 0u) << name;
+    }
+}
+
+// ... and two different ones never do under the thesis' one cubic: the usb5mp's own area
+// says 23-27 % nearer than the c270's, so every pair, and every distance of the tables, is
+// honestly inconsistent (the README's accuracy table says so).
+TEST(TheExp3AndExp5Frames, AreInconsistentUnderTheThesisCubic) {
+    const ranging::AreaCubicModel model;
+    for (const char* name : {"exp3", "exp5"}) {
+        const cli::MeasuredDataset& m = measure(name);
+        for (const cli::Row& r : m.rows) {
+            SCOPED_TRACE(std::string(name) + " at " + std::to_string(r.actualCm.value_or(0)));
+            EXPECT_EQ(r.pair.status, ranging::Status::Inconsistent);
+            ASSERT_TRUE(r.pair.leftCm && r.pair.rightCm);
+            EXPECT_LT(*r.pair.leftCm, 0.85 * *r.pair.rightCm);
+        }
+        for (const cli::TableRow& t : cli::tableRows(m.rows, model))
+            EXPECT_EQ(t.status, ranging::Status::Inconsistent) << name << " " << *t.actualCm;
+    }
+}
+
 TEST(TheSamplePair, MeasuresItsThirtyFiveCentimetres) {
     const cli::Outcome r =
         runCli({"measure", "--left", (dataDir("sample") / "left.png").string(), "--right",

@@ -98,6 +98,16 @@ protected:
         }
         app->tick();
     }
+    // Pairs whose right camera sees the disc `ratio` times the left's area.
+    void streamDisagreeing(int count, double leftArea, double ratio) {
+        for (int i = 0; i < count; ++i) {
+            clock += 33ms;
+            ranging::PairReading p =
+                ranging::measurePair(seen(leftArea), seen(leftArea * ratio), model);
+            app->onSample(Sample{p, clock, 1ms, nullptr});
+        }
+        app->tick();
+    }
     void streamFailing(int count, vision::TargetStatus status) {
         for (int i = 0; i < count; ++i) {
             clock += 33ms;
@@ -197,6 +207,16 @@ TEST_F(AnAppliance, NoTargetIsShownAsAMessageAndStillStored) {
     EXPECT_THAT(lcd()[0], StartsWith("No red target"));
     ASSERT_EQ(store.saved.size(), 1u);
     EXPECT_EQ(store.saved[0].reading.status, ranging::Status::NoTarget);
+}
+
+TEST_F(AnAppliance, CamerasThatDisagreeAreShownWithEachCamerasDistanceAndStored) {
+    streamDisagreeing(30, 11600, 1.21); // issue 14's damaged frame: areas 21 % apart
+    press();
+    EXPECT_EQ(lcd()[0], "Cameras disagree");
+    EXPECT_EQ(lcd()[1], "L34.8  R32.0 cm "); // each camera's own distance
+    ASSERT_EQ(store.saved.size(), 1u);
+    EXPECT_EQ(store.saved[0].reading.status, ranging::Status::Inconsistent);
+    EXPECT_FALSE(store.saved[0].reading.distanceCm);
 }
 
 TEST_F(AnAppliance, ACutOffTargetIsShownAsSuch) {

@@ -140,7 +140,8 @@ TEST_F(HistoryCommand, WritesCsvWithAHeader) {
     ASSERT_EQ(rows.size(), 3u);
     EXPECT_EQ(rows[0], "id,time,unix_ms,status,distance_cm,stddev_cm,stderr_cm,pairs,measured,"
                        "left_area,left_cx,left_cy,right_area,right_cx,right_cy,model,latency_ms,"
-                       "skew_ms,config_sha256,sent_unix_ms");
+                       "skew_ms,config_sha256,sent_unix_ms,left_distance_cm,right_distance_cm,"
+                       "dropped");
     EXPECT_THAT(rows[1], StartsWith("2," + history::formatUtc(now_ - kMinute) + "," +
                                     std::to_string(now_ - kMinute) +
                                     ",ok,31,0.4,0.125,10,9,13466,320.5,240.25,13380.5,301,241,"

@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 
 #include "app/config/config.h"
+#include "app/config/profile.h"
 #include "tests/unit/support/temp_dir.h"
 
 namespace rangefinder::config {
@@ -92,6 +93,27 @@ TEST(AValueOutOfRange, IsNamedWithItsLine) {
               "rf.toml:2: vision.sat_min: 300 is outside (0..255)");
     EXPECT_THAT(errorOf("[vision]\nmin_roundness = 1.5\n"),
                 StartsWith("rf.toml:2: vision.min_roundness: 1.5 is outside"));
+}
+
+TEST(TheConsistencyThreshold, IsASettingCheckedLikeTheOthers) {
+    EXPECT_EQ(parse("", "rf.toml")->ranging.consistencySigma, ranging::kDefaultConsistencySigma);
+    EXPECT_EQ(parse("[ranging]\nconsistency_sigma = 5\n", "rf.toml")->ranging.consistencySigma, 5);
+    EXPECT_EQ(errorOf("[ranging]\nconsistency_sigma = 0\n"),
+              "rf.toml:2: ranging.consistency_sigma: 0.0 is outside (0.5..100)");
+    EXPECT_THAT(errorOf("[ranging]\nconsistency_sigma = \"3\"\n"),
+                StartsWith("rf.toml:2: ranging.consistency_sigma: expected a number"));
+}
+
+// The model a settings file makes tests its cameras by the file's threshold.
+TEST(TheConsistencyThreshold, ReachesTheModel) {
+    auto strict = parse("[ranging]\nconsistency_sigma = 3\n", "rf.toml");
+    auto loose = parse("[ranging]\nconsistency_sigma = 100\n", "rf.toml");
+    ASSERT_TRUE(strict && loose);
+    vision::Blob left, right;
+    left.area = 11600;
+    right.area = 11600 * 1.21; // issue 14's damaged frame
+    EXPECT_FALSE(makeModel(*strict).value()->estimate(left, right).consistent);
+    EXPECT_TRUE(makeModel(*loose).value()->estimate(left, right).consistent);
 }
 
 TEST(TheMqttSection, IsOffByDefaultAndReadsItsKeys) {

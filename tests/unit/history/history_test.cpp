@@ -508,8 +508,8 @@ TEST_F(AHistory, ReadsAVersion1HistoryReadOnlyWithEveryReadingNotSent) {
 TEST_F(AHistory, MigratesAVersion1HistoryKeepingItsReadingsAsTheOutbox) {
     writeVersion1History(path_);
     History h = openStore();
-    EXPECT_EQ(h.schemaVersion(), 2);
-    EXPECT_EQ(RawDb(path_).integer("PRAGMA user_version"), 2);
+    EXPECT_EQ(h.schemaVersion(), kSchemaVersion);
+    EXPECT_EQ(RawDb(path_).integer("PRAGMA user_version"), kSchemaVersion);
     EXPECT_EQ(h.count().value(), 2);
     EXPECT_EQ(h.unpublishedCount().value(), 2);
     const auto waiting = h.unpublished(0, 10).value();
@@ -518,6 +518,39 @@ TEST_F(AHistory, MigratesAVersion1HistoryKeepingItsReadingsAsTheOutbox) {
     EXPECT_EQ(waiting[0].record.distanceCm, 30.5);
     EXPECT_EQ(append(h, reading(k10am + 5000)), 3);
     EXPECT_TRUE(h.integrityCheck());
+}
+
+TEST_F(AHistory, MigratesAVersion1HistoryToTheConsistencyColumnsEmpty) {
+    writeVersion1History(path_);
+    History h = openStore();
+    const auto rows = h.list(std::nullopt, 10).value();
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_FALSE(rows[0].record.left.distanceCm);
+    EXPECT_FALSE(rows[0].record.right.distanceCm);
+    EXPECT_EQ(rows[0].record.dropped, "");
+    auto old = History::openReadOnly(path_); // migrated now; the reader sees the same
+    ASSERT_TRUE(old) << old.error().message;
+    EXPECT_EQ(old->schemaVersion(), kSchemaVersion);
+}
+
+TEST_F(AHistory, KeepsAnInconsistentReadingWithEachCamerasDistanceAndTheDroppedMethods) {
+    History h = openStore();
+    HistoryRecord r = reading(k10am);
+    r.status = "inconsistent";
+    r.distanceCm.reset();
+    r.left.distanceCm = 35.01;
+    r.right.distanceCm = 31.87;
+    HistoryRecord d = reading(k10am + 1000);
+    d.dropped = "pinhole_left";
+    append(h, r);
+    append(h, d);
+    const auto rows = h.list(std::nullopt, 10).value();
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[1].record.status, "inconsistent");
+    EXPECT_FALSE(rows[1].record.distanceCm);
+    EXPECT_EQ(rows[1].record.left.distanceCm, 35.01);
+    EXPECT_EQ(rows[1].record.right.distanceCm, 31.87);
+    EXPECT_EQ(rows[0].record.dropped, "pinhole_left");
 }
 
 TEST_F(AHistory, GivesTheUnsentReadingsOldestFirstAfterAnId) {

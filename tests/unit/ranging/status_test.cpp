@@ -8,8 +8,9 @@ namespace rangefinder::ranging {
 namespace {
 
 TEST(EveryStatus, RoundTripsThroughItsWord) {
-    for (const Status s : {Status::Ok, Status::NoTarget, Status::TargetCutOff, Status::NotRound,
-                           Status::OutOfRange, Status::CameraMissing, Status::BadInput}) {
+    for (const Status s :
+         {Status::Ok, Status::NoTarget, Status::TargetCutOff, Status::NotRound, Status::OutOfRange,
+          Status::Inconsistent, Status::CameraMissing, Status::BadInput}) {
         ASSERT_TRUE(statusFromString(toString(s)));
         EXPECT_EQ(*statusFromString(toString(s)), s);
     }
@@ -20,6 +21,7 @@ TEST(TheStatusWords, AreTheContracts) {
     EXPECT_EQ(toString(Status::OutOfRange), "out_of_range");
     EXPECT_EQ(toString(Status::CameraMissing), "camera_missing");
     EXPECT_EQ(toString(Status::BadInput), "bad_input");
+    EXPECT_EQ(toString(Status::Inconsistent), "inconsistent");
 }
 
 TEST(OfTwoFailures, TheMoreInformativeWins) {
@@ -27,6 +29,10 @@ TEST(OfTwoFailures, TheMoreInformativeWins) {
     EXPECT_EQ(moreInformative(Status::NotRound, Status::NoTarget), Status::NotRound);
     EXPECT_EQ(moreInformative(Status::Ok, Status::NoTarget), Status::NoTarget);
     EXPECT_EQ(moreInformative(Status::TargetCutOff, Status::CameraMissing), Status::CameraMissing);
+    // A pair the cameras disagree on is nearer a reading than no target, but out of range is
+    // only a matter of where the user stands.
+    EXPECT_EQ(moreInformative(Status::OutOfRange, Status::Inconsistent), Status::Inconsistent);
+    EXPECT_EQ(moreInformative(Status::Inconsistent, Status::NoTarget), Status::NoTarget);
 }
 
 } // namespace

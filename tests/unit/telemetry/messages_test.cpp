@@ -57,6 +57,21 @@ TEST(AReadingPayload, IsTheHistoryRowWithTheDeviceAndAStableId) {
     EXPECT_FALSE(j.contains("sent"));
 }
 
+TEST(AnInconsistentReadingsPayload, CarriesTheWordAndEachCamerasDistance) {
+    history::HistoryEntry e;
+    e.id = 7;
+    e.record = history::test::sampleRecord(1797242400000);
+    e.record.status = "inconsistent";
+    e.record.distanceCm.reset();
+    e.record.left.distanceCm = 35.01;
+    e.record.right.distanceCm = 31.87;
+    const Json j = Json::parse(readingPayload(e, "rf-1"));
+    EXPECT_EQ(j["status"], "inconsistent");
+    EXPECT_TRUE(j["distance_cm"].is_null());
+    EXPECT_EQ(j["left"]["distance_cm"], 35.01);
+    EXPECT_EQ(j["right"]["distance_cm"], 31.87);
+}
+
 TEST(TheDiscoveryConfig, DescribesADistanceSensorWithItsAvailability) {
     const Topics t = topicsFor(MqttSettings{}, "rf-1");
     const Json j = Json::parse(discoveryPayload(t, "rf-1", "1.2.3"));

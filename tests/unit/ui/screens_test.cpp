@@ -130,6 +130,17 @@ TEST(TheMessages, SayWhatIsWrong) {
     EXPECT_THAT(message(k16x2, Message::RightCameraLost)[0], StartsWith("Right cam lost"));
 }
 
+TEST(TheDisagreeScreen, ShowsEachCamerasDistanceOrWhatToDo) {
+    const Lines both = disagree(k16x2, Units::Centimetres, 28.14, 36.44);
+    expectFits(both, k16x2);
+    EXPECT_EQ(both[0], "Cameras disagree");
+    EXPECT_EQ(both[1], "L28.1  R36.4 cm ");
+    EXPECT_EQ(disagree(k16x2, Units::Inches, 28.14, 36.44)[1], "L11.1  R14.3 in ");
+    const Lines methods = disagree(k20x4, Units::Centimetres, std::nullopt, std::nullopt);
+    expectFits(methods, k20x4);
+    EXPECT_EQ(methods[1], "Recalibrate rig     ");
+}
+
 TEST(TheSplash, ShowsTheVersion) {
     const Lines l = splash(k16x2, "0.1.0");
     EXPECT_THAT(l[0], StartsWith("rangefinder"));
