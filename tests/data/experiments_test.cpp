@@ -133,7 +133,7 @@ TEST(TheIdenticalCameraSets, NeverTripTheConsistencyRule) {
 }
 
 // ... and two different ones never do under the thesis' one cubic: the usb5mp's own area
-// says 23-27 % nearer than the c270's, so every pair, and every distance of the tables, is
+// says 23-31 % nearer than the c270's, so every pair, and every distance of the tables, is
 // honestly inconsistent (the README's accuracy table says so).
 TEST(TheExp3AndExp5Frames, AreInconsistentUnderTheThesisCubic) {
     const ranging::AreaCubicModel model;
