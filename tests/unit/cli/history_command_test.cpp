@@ -106,8 +106,9 @@ TEST_F(HistoryCommand, ShowsWhichReadingsTheBrokerHas) {
     EXPECT_THAT(rows[1], ::testing::EndsWith("  no"));
     EXPECT_THAT(rows[2], ::testing::EndsWith("  yes"));
     const auto csv = splitLines(history({"--csv"}).out);
-    EXPECT_THAT(csv[2], ::testing::EndsWith("," + std::to_string(now_)));
-    EXPECT_THAT(csv[1], ::testing::EndsWith(","));
+    // sent_unix_ms, then the consistency columns (empty: no camera distances, none dropped).
+    EXPECT_THAT(csv[2], ::testing::EndsWith("," + std::to_string(now_) + ",,,"));
+    EXPECT_THAT(csv[1], ::testing::EndsWith(",,,,"));
 }
 
 TEST_F(HistoryCommand, WritesNullsAsJsonNullAndEmptyCsvFields) {
