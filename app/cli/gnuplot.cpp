@@ -5,7 +5,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -16,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h> // environ (GNU)
 
+#include "base/core/errno_text.h"
 #include "base/core/regular_file.h"
 
 namespace rangefinder::cli::gnuplot {
@@ -107,7 +107,7 @@ std::optional<std::string> targetError(const std::string& output) {
     if (dir.empty())
         dir = ".";
     if (::access(dir.c_str(), W_OK) != 0)
-        return "cannot write " + output + ": " + std::strerror(errno);
+        return "cannot write " + output + ": " + core::errnoText(errno);
     return std::nullopt;
 }
 
@@ -121,9 +121,9 @@ std::optional<std::string> draw(const std::string& program, const Script& script
     if (file.path().empty() || log.path().empty())
         return std::string("cannot create a temporary file in " +
                            std::filesystem::temp_directory_path().string() + ": " +
-                           std::strerror(errno));
+                           core::errnoText(errno));
     if (png.path().empty())
-        return std::string("cannot write " + output + ": " + std::strerror(errno));
+        return std::string("cannot write " + output + ": " + core::errnoText(errno));
     {
         std::ofstream out(file.path());
         out << script(png.path());
@@ -133,7 +133,7 @@ std::optional<std::string> draw(const std::string& program, const Script& script
     const int rc = run(program, file.path(), log.path());
     if (rc < 0)
         return std::string(
-            "cannot run " + program + ": " + std::strerror(-rc) +
+            "cannot run " + program + ": " + core::errnoText(-rc) +
             (rc == -ENOENT ? " (install gnuplot-nox: apt-get install gnuplot-nox)" : ""));
     if (rc != 0) {
         std::string why = readAll(log.path());
@@ -146,7 +146,7 @@ std::optional<std::string> draw(const std::string& program, const Script& script
     if (std::filesystem::file_size(png.path(), ec) == 0 || ec)
         return std::string(program + " wrote nothing to " + output);
     if (!png.renameTo(output))
-        return std::string("cannot write " + output + ": " + std::strerror(errno));
+        return std::string("cannot write " + output + ": " + core::errnoText(errno));
     return std::nullopt;
 }
 

@@ -5,7 +5,6 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -15,6 +14,7 @@
 #include "app/config/toml_reader.h"
 #include "app/ranging/area_cubic_model.h"
 #include "app/ranging/fused_model.h"
+#include "base/core/errno_text.h"
 #include "base/core/regular_file.h"
 
 namespace rangefinder::config {
@@ -281,7 +281,7 @@ tl::expected<Profile, std::string> update(const std::filesystem::path& path, con
         out << profileText(profile);
         out.flush();
         if (!out) {
-            const std::string why = std::strerror(errno);
+            const std::string why = core::errnoText(errno);
             std::filesystem::remove(temp, ec);
             return tl::unexpected("cannot write " + temp.string() + ": " + why);
         }

@@ -64,6 +64,7 @@ tl::expected<config::Config, std::string> daemonSettings(const DaemonOptions& op
 }
 
 void configureLog(const config::Config& settings) {
+    // NOLINTNEXTLINE(concurrency-mt-unsafe): a start-up read; the one setenv (libcamera) runs once
     const char* fromEnv = std::getenv(log::kLevelEnv);
     std::string levels = fromEnv && *fromEnv ? fromEnv : settings.log.levels;
     if (auto why = log::levelsError(levels)) {

@@ -3,13 +3,14 @@
 #include "app/daemon/event_loop.h"
 
 #include <csignal>
-#include <cstring>
 #include <ctime>
 #include <map>
 #include <vector>
 
 #include <sys/epoll.h>
 #include <systemd/sd-event.h>
+
+#include "base/core/errno_text.h"
 
 namespace rangefinder::daemon {
 namespace {
@@ -20,7 +21,7 @@ struct SourceUnref {
 using SourcePtr = std::unique_ptr<sd_event_source, SourceUnref>;
 
 std::string err(const char* what, int r) {
-    return std::string(what) + ": " + std::strerror(-r);
+    return std::string(what) + ": " + core::errnoText(-r);
 }
 
 uint64_t microseconds(core::Time t) {

@@ -13,4 +13,4 @@ target_link_libraries(rangefinder_telemetry_settings PUBLIC tl::expected)
 add_library(rangefinder_telemetry messages.cpp mqtt_connection.cpp outbox_pump.cpp publisher.cpp)
 rangefinder_expose(rangefinder_telemetry)
 target_link_libraries(rangefinder_telemetry PUBLIC rangefinder_history rangefinder_telemetry_settings
-                      PRIVATE rangefinder_log PkgConfig::MOSQUITTO Threads::Threads)
+                      PRIVATE rangefinder_core rangefinder_log PkgConfig::MOSQUITTO Threads::Threads)

@@ -3,11 +3,12 @@
 #include "app/telemetry/mqtt_connection.h"
 
 #include <cerrno>
-#include <cstring>
 #include <mutex>
 
 #include <mosquitto.h>
 #include <mqtt_protocol.h>
+
+#include "base/core/errno_text.h"
 
 namespace rangefinder::telemetry {
 
@@ -45,7 +46,7 @@ std::string reasonText(int reasonCode) {
 
 std::string errorText(int mosquittoError) {
     if (mosquittoError == MOSQ_ERR_ERRNO)
-        return std::strerror(errno);
+        return core::errnoText(errno);
     return mosquitto_strerror(mosquittoError);
 }
 
@@ -62,7 +63,8 @@ MqttConnection::open(const ConnectOptions& o) {
     std::unique_ptr<MqttConnection> c(new MqttConnection());
     c->mosq_ = mosquitto_new(o.clientId.c_str(), true, c.get());
     if (!c->mosq_)
-        return tl::unexpected(std::string("cannot create an MQTT client: ") + std::strerror(errno));
+        return tl::unexpected(std::string("cannot create an MQTT client: ") +
+                              core::errnoText(errno));
     mosquitto* m = c->mosq_;
     mosquitto_int_option(m, MOSQ_OPT_PROTOCOL_VERSION, MQTT_PROTOCOL_V5);
     mosquitto_int_option(m, MOSQ_OPT_SEND_MAXIMUM, o.inFlight);
@@ -117,7 +119,7 @@ bool MqttConnection::service(bool readable, bool writable) {
             const int saved = errno;
             events_.lost = rc;
             if (rc == MOSQ_ERR_ERRNO)
-                events_.errors.push_back(std::strerror(saved));
+                events_.errors.push_back(core::errnoText(saved));
             closed_ = true;
         }
     };

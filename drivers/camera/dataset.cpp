@@ -6,7 +6,6 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -14,6 +13,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "base/core/errno_text.h"
 #include "base/core/regular_file.h"
 #include "drivers/camera/image_file.h"
 
@@ -102,7 +102,7 @@ tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir
         return tl::unexpected(where + ": " + *why);
     std::ifstream in(ds.manifest);
     if (!in)
-        return tl::unexpected(where + ": cannot open: " + std::strerror(errno));
+        return tl::unexpected(where + ": cannot open: " + core::errnoText(errno));
 
     std::string line;
     int lineNo = 0;
@@ -174,7 +174,7 @@ tl::expected<Dataset, std::string> readManifest(const std::filesystem::path& dir
         ds.rows.push_back(std::move(row));
     }
     if (in.bad())
-        return tl::unexpected(where + ": read error: " + std::strerror(errno));
+        return tl::unexpected(where + ": read error: " + core::errnoText(errno));
     return ds;
 }
 
@@ -214,7 +214,7 @@ tl::expected<DatasetWriter, std::string> DatasetWriter::open(const std::filesyst
         std::ofstream out(manifest);
         out << header << "\n";
         if (!out.flush())
-            return tl::unexpected(manifest.string() + ": cannot write: " + std::strerror(errno));
+            return tl::unexpected(manifest.string() + ": cannot write: " + core::errnoText(errno));
         return DatasetWriter(dir, std::move(extra), 1);
     }
     auto existing = readManifest(dir);
@@ -240,7 +240,7 @@ DatasetWriter::add(const cv::Mat& left, const cv::Mat& right, std::optional<doub
         if (auto written = writePng(path, *image); !written)
             return tl::unexpected(written.error());
         if (!syncFile(path))
-            return tl::unexpected(path.string() + ": fsync: " + std::strerror(errno));
+            return tl::unexpected(path.string() + ": fsync: " + core::errnoText(errno));
     }
     std::string row = leftName + "," + rightName + ",";
     if (actualCm) {
@@ -255,10 +255,10 @@ DatasetWriter::add(const cv::Mat& left, const cv::Mat& right, std::optional<doub
         std::ofstream out(manifest, std::ios::app);
         out << row << "\n";
         if (!out.flush())
-            return tl::unexpected(manifest.string() + ": cannot append: " + std::strerror(errno));
+            return tl::unexpected(manifest.string() + ": cannot append: " + core::errnoText(errno));
     }
     if (!syncFile(manifest))
-        return tl::unexpected(manifest.string() + ": fsync: " + std::strerror(errno));
+        return tl::unexpected(manifest.string() + ": fsync: " + core::errnoText(errno));
     ++next_;
     return dir_ / leftName;
 }

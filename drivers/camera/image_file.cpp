@@ -3,7 +3,6 @@
 #include "drivers/camera/image_file.h"
 
 #include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <optional>
 
@@ -11,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "base/core/errno_text.h"
 #include "drivers/camera/mjpeg_decoder.h"
 #include "drivers/camera/png_codec.h"
 
@@ -22,7 +22,7 @@ std::string dims(cv::Size size) {
 }
 
 std::string errnoText() {
-    return std::strerror(errno);
+    return core::errnoText(errno);
 }
 
 // One TurboJPEG handle per thread, kept: a replayed dataset loads hundreds of files.

@@ -14,6 +14,7 @@
 #include <libcamera/libcamera.h>
 #include <sys/mman.h>
 
+#include "base/core/errno_text.h"
 #include "base/log/log.h"
 #include "drivers/camera/mjpeg_decoder.h"
 #include "drivers/camera/reopener.h"
@@ -39,10 +40,12 @@ tl::expected<std::shared_ptr<lc::CameraManager>, std::string> sharedManager() {
     if (auto manager = current.lock())
         return manager;
     // libcamera's INFO lines would flood the journal; read when its logger first starts.
+    // NOLINTNEXTLINE(concurrency-mt-unsafe): set once, under the mutex, before libcamera starts
     ::setenv("LIBCAMERA_LOG_LEVELS", "*:ERROR", 0);
     auto manager = std::make_shared<lc::CameraManager>();
     if (const int r = manager->start(); r < 0)
-        return tl::unexpected(std::string("libcamera: CameraManager::start: ") + std::strerror(-r));
+        return tl::unexpected(std::string("libcamera: CameraManager::start: ") +
+                              core::errnoText(-r));
     current = manager;
     return manager;
 }
@@ -161,7 +164,7 @@ tl::expected<void, FrameError> LibcameraCamera::start() {
     }
     if (const int r = camera_->acquire(); r < 0)
         return tl::unexpected(
-            error(FrameErrorKind::Failed, name() + ": acquire: " + std::strerror(-r) +
+            error(FrameErrorKind::Failed, name() + ": acquire: " + core::errnoText(-r) +
                                               " (another program is using the camera?)"));
     acquired_ = true;
 
@@ -196,13 +199,13 @@ tl::expected<void, FrameError> LibcameraCamera::start() {
     stride_ = sc.stride;
     if (const int r = camera_->configure(config_.get()); r < 0)
         return tl::unexpected(
-            error(FrameErrorKind::Failed, name() + ": configure: " + std::strerror(-r)));
+            error(FrameErrorKind::Failed, name() + ": configure: " + core::errnoText(-r)));
     stream_ = sc.stream();
 
     allocator_ = std::make_unique<lc::FrameBufferAllocator>(camera_);
     if (const int r = allocator_->allocate(stream_); r < 0)
         return tl::unexpected(
-            error(FrameErrorKind::Failed, name() + ": allocate buffers: " + std::strerror(-r)));
+            error(FrameErrorKind::Failed, name() + ": allocate buffers: " + core::errnoText(-r)));
     for (const auto& buffer : allocator_->buffers(stream_)) {
         // Planes may share one dmabuf: map each fd once, as far as its last plane reaches.
         std::map<int, std::size_t> extent;
@@ -214,7 +217,7 @@ tl::expected<void, FrameError> LibcameraCamera::start() {
             void* addr = ::mmap(nullptr, length, PROT_READ, MAP_SHARED, fd, 0);
             if (addr == MAP_FAILED)
                 return tl::unexpected(
-                    error(FrameErrorKind::Failed, name() + ": mmap: " + std::strerror(errno)));
+                    error(FrameErrorKind::Failed, name() + ": mmap: " + core::errnoText(errno)));
             mappings_.emplace_back(addr, length);
         }
         std::size_t i = mappings_.size() - extent.size();
@@ -257,12 +260,12 @@ tl::expected<void, FrameError> LibcameraCamera::start() {
     camera_->disconnected.connect(this, &LibcameraCamera::disconnected);
     if (const int r = camera_->start(&controls); r < 0)
         return tl::unexpected(
-            error(FrameErrorKind::Failed, name() + ": start: " + std::strerror(-r)));
+            error(FrameErrorKind::Failed, name() + ": start: " + core::errnoText(-r)));
     started_ = true;
     for (auto& request : requests_)
         if (const int r = camera_->queueRequest(request.get()); r < 0)
             return tl::unexpected(
-                error(FrameErrorKind::Failed, name() + ": queueRequest: " + std::strerror(-r)));
+                error(FrameErrorKind::Failed, name() + ": queueRequest: " + core::errnoText(-r)));
     logger()->info("{}: streaming {} {}x{} from {} ({})", name(), sc.pixelFormat.toString(),
                    sc.size.width, sc.size.height, camera_->id(), modelOf(*camera_));
     return {};
@@ -375,7 +378,7 @@ tl::expected<Frame, FrameError> LibcameraCamera::next(std::chrono::milliseconds 
         const std::uint32_t sequence = buffer.metadata().sequence;
         request->reuse(lc::Request::ReuseBuffers);
         if (const int r = camera_->queueRequest(request); r < 0)
-            return tl::unexpected(lose(name() + ": queueRequest: " + std::strerror(-r)));
+            return tl::unexpected(lose(name() + ": queueRequest: " + core::errnoText(-r)));
         if (lastSequence_ && sequence > *lastSequence_ + 1)
             stats_.dropped += sequence - *lastSequence_ - 1;
         lastSequence_ = sequence;

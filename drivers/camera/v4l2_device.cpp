@@ -3,7 +3,8 @@
 #include "drivers/camera/v4l2_device.h"
 
 #include <cerrno>
-#include <cstring>
+
+#include "base/core/errno_text.h"
 
 namespace rangefinder::drivers {
 
@@ -12,7 +13,7 @@ std::string sysMessage(std::string_view node, std::string_view what, int err) {
     m += ": ";
     m += what;
     m += ": ";
-    m += std::strerror(err);
+    m += core::errnoText(err);
     return m;
 }
 

@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <sys/un.h>
 
+#include "base/core/errno_text.h"
 #include "drivers/sys/unique_fd.h"
 
 namespace rangefinder::drivers {
@@ -41,6 +42,7 @@ PressError error(PressError::Kind kind, std::string message) {
 } // namespace
 
 std::string defaultControlSocketPath() {
+    // NOLINTNEXTLINE(concurrency-mt-unsafe): a start-up read; the one setenv (libcamera) runs once
     if (const char* dirs = std::getenv("RUNTIME_DIRECTORY"); dirs && *dirs) {
         const std::string_view all(dirs);
         return std::string(all.substr(0, all.find(':'))) + "/control.sock";
@@ -74,7 +76,7 @@ tl::expected<void, PressError> sendPress(const std::string& path, PressKind kind
     UniqueFd sock(Sys::real(), ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0));
     if (!sock)
         return tl::unexpected(
-            error(PressError::Kind::Failed, std::string("socket: ") + std::strerror(errno)));
+            error(PressError::Kind::Failed, std::string("socket: ") + core::errnoText(errno)));
     if (::connect(sock.get(), reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
         const int e = errno;
         switch (e) {
@@ -93,13 +95,13 @@ tl::expected<void, PressError> sendPress(const std::string& path, PressKind kind
                                             ": only members of the service's group may press"));
         default:
             return tl::unexpected(error(PressError::Kind::Failed,
-                                        "cannot connect to " + path + ": " + std::strerror(e)));
+                                        "cannot connect to " + path + ": " + core::errnoText(e)));
         }
     }
     const std::string_view request = requestFor(kind);
     if (::send(sock.get(), request.data(), request.size(), MSG_NOSIGNAL) < 0)
-        return tl::unexpected(
-            error(PressError::Kind::NoAnswer, "sending to " + path + ": " + std::strerror(errno)));
+        return tl::unexpected(error(PressError::Kind::NoAnswer,
+                                    "sending to " + path + ": " + core::errnoText(errno)));
     pollfd p{sock.get(), POLLIN, 0};
     const int ready = ::poll(&p, 1, static_cast<int>(timeout.count()));
     if (ready <= 0)

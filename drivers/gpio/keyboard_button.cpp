@@ -4,11 +4,11 @@
 
 #include <array>
 #include <cerrno>
-#include <cstring>
 #include <optional>
 
 #include <poll.h>
 
+#include "base/core/errno_text.h"
 #include "base/log/log.h"
 
 namespace rangefinder::drivers {
@@ -32,8 +32,8 @@ tl::expected<void, DeviceError> KeyboardButton::open() {
                                           "keyboard button: fd " + std::to_string(config_.fd) +
                                               " is not a terminal"});
     if (::tcgetattr(config_.fd, &saved_) != 0)
-        return tl::unexpected(
-            deviceError(errno, std::string("keyboard button: tcgetattr: ") + std::strerror(errno)));
+        return tl::unexpected(deviceError(errno, std::string("keyboard button: tcgetattr: ") +
+                                                     core::errnoText(errno)));
     termios raw = saved_;
     raw.c_lflag &= ~static_cast<tcflag_t>(ICANON | ECHO);
     // read() returns at once with what is there, so the fd itself stays blocking (it is
@@ -41,8 +41,8 @@ tl::expected<void, DeviceError> KeyboardButton::open() {
     raw.c_cc[VMIN] = 0;
     raw.c_cc[VTIME] = 0;
     if (::tcsetattr(config_.fd, TCSANOW, &raw) != 0)
-        return tl::unexpected(
-            deviceError(errno, std::string("keyboard button: tcsetattr: ") + std::strerror(errno)));
+        return tl::unexpected(deviceError(errno, std::string("keyboard button: tcsetattr: ") +
+                                                     core::errnoText(errno)));
     raw_ = true;
     log::get(log::Category::Button)->info("keyboard: space or Enter presses, 'l' presses long");
     return {};
@@ -65,8 +65,8 @@ tl::expected<std::vector<core::ButtonEvent>, DeviceError> KeyboardButton::read()
         if (n < 0 && errno == EINTR)
             continue;
         if (n < 0)
-            return tl::unexpected(
-                deviceError(errno, std::string("keyboard button: read: ") + std::strerror(errno)));
+            return tl::unexpected(deviceError(errno, std::string("keyboard button: read: ") +
+                                                         core::errnoText(errno)));
         if (n == 0)
             break;
         for (ssize_t i = 0; i < n; ++i) {

@@ -5,11 +5,12 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
-#include <cstring>
 
 #include <sys/epoll.h>
 #include <sys/timerfd.h>
 #include <unistd.h>
+
+#include "base/core/errno_text.h"
 
 namespace rangefinder::drivers {
 
@@ -17,7 +18,7 @@ tl::expected<void, DeviceError> Poller::open() {
     const int fd = ::epoll_create1(EPOLL_CLOEXEC);
     if (fd < 0)
         return tl::unexpected(
-            deviceError(errno, std::string("epoll_create1: ") + std::strerror(errno)));
+            deviceError(errno, std::string("epoll_create1: ") + core::errnoText(errno)));
     epoll_ = UniqueFd(Sys::real(), fd);
     return {};
 }
@@ -28,7 +29,7 @@ tl::expected<void, DeviceError> Poller::add(int fd) {
     event.data.fd = fd;
     if (::epoll_ctl(epoll_.get(), EPOLL_CTL_ADD, fd, &event) < 0)
         return tl::unexpected(
-            deviceError(errno, std::string("epoll_ctl: ") + std::strerror(errno)));
+            deviceError(errno, std::string("epoll_ctl: ") + core::errnoText(errno)));
     return {};
 }
 
@@ -41,7 +42,7 @@ tl::expected<void, DeviceError> DeadlineTimer::open() {
     const int fd = ::timerfd_create(CLOCK_MONOTONIC, TFD_NONBLOCK | TFD_CLOEXEC);
     if (fd < 0)
         return tl::unexpected(
-            deviceError(errno, std::string("timerfd_create: ") + std::strerror(errno)));
+            deviceError(errno, std::string("timerfd_create: ") + core::errnoText(errno)));
     timer_ = UniqueFd(Sys::real(), fd);
     return {};
 }

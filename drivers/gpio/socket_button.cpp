@@ -11,6 +11,7 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include "base/core/errno_text.h"
 #include "base/log/log.h"
 
 namespace rangefinder::drivers {
@@ -29,7 +30,7 @@ bool toAddress(const std::string& path, sockaddr_un& addr) {
 }
 
 DeviceError errnoError(const std::string& what) {
-    return deviceError(errno, what + ": " + std::strerror(errno));
+    return deviceError(errno, what + ": " + core::errnoText(errno));
 }
 
 // Whether a daemon answers on an existing socket file (ECONNREFUSED = stale file).
@@ -132,7 +133,7 @@ void SocketButton::acceptAll(std::chrono::nanoseconds now) {
         if (fd < 0) {
             if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)
                 log::get(log::Category::Button)
-                    ->warn("{}: accept: {}", name(), std::strerror(errno));
+                    ->warn("{}: accept: {}", name(), core::errnoText(errno));
             if (errno != EINTR)
                 return;
             continue;
