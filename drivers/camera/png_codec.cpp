@@ -63,7 +63,8 @@ std::optional<std::string> pngLayoutError(std::span<const std::uint8_t> png) {
     while (png.size() - at >= 12) {
         const std::uint64_t length = bigEndian32(&png[at]);
         const std::uint64_t end = at + 12 + length; // length, type, data, CRC
-        const std::string type(png.begin() + at + 4, png.begin() + at + 8);
+        const auto typeBytes = png.subspan(at + 4, 4);
+        const std::string type(typeBytes.begin(), typeBytes.end());
         if (end > png.size())
             return "truncated PNG (chunk " + type + " at byte " + std::to_string(at) +
                    " runs past the end of the file)";

@@ -30,6 +30,8 @@ class GpiodLine final : public LineSource {
 public:
     explicit GpiodLine(GpioLineConfig config);
     ~GpiodLine() override;
+    GpiodLine(const GpiodLine&) = delete;
+    GpiodLine& operator=(const GpiodLine&) = delete;
 
     std::string name() const override;
     tl::expected<void, DeviceError> open() override;

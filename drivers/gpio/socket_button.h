@@ -30,6 +30,8 @@ class SocketButton final : public Button {
 public:
     explicit SocketButton(SocketButtonConfig config = {});
     ~SocketButton() override; // removes the socket file it created
+    SocketButton(const SocketButton&) = delete;
+    SocketButton& operator=(const SocketButton&) = delete;
 
     std::string name() const override { return "socket " + config_.path; }
     tl::expected<void, DeviceError> open() override;

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
-#include <cstring>
 
 #include <fcntl.h>
 
+#include "base/core/errno_text.h"
 #include "base/log/log.h"
 #include "drivers/lcd/i2c_dev.h"
 
@@ -71,7 +71,8 @@ Hd44780Lcd::Hd44780Lcd(Hd44780Config config, Sys& sys, Sleeper& sleeper)
         configError_ = "the I2C address must be 0x03-0x77";
     else if (!config_.pins.valid())
         configError_ = "the PCF8574 pin mapping must use each of P0-P7 once";
-    glass_.assign(static_cast<std::size_t>(config_.rows * config_.columns), ' ');
+    glass_.assign(
+        static_cast<std::size_t>(config_.rows) * static_cast<std::size_t>(config_.columns), ' ');
 }
 
 std::string Hd44780Lcd::name() const {
@@ -104,7 +105,8 @@ tl::expected<void, DeviceError> Hd44780Lcd::show(const std::vector<std::string>&
         for (int column = 0; column < config_.columns; ++column) {
             const std::uint8_t code = cells[static_cast<std::size_t>(column)];
             std::uint8_t& onGlass =
-                glass_[static_cast<std::size_t>(row * config_.columns + column)];
+                glass_[static_cast<std::size_t>(row) * static_cast<std::size_t>(config_.columns) +
+                       static_cast<std::size_t>(column)];
             if (code == onGlass)
                 continue;
             const std::uint8_t at = address(row, column);
@@ -305,7 +307,7 @@ tl::unexpected<DeviceError> Hd44780Lcd::fail(const std::string& doing, int error
     cursor_.reset();
     bus_.reset();
     ++stats_.failures;
-    std::string message = name() + ": " + doing + ": " + std::strerror(error);
+    std::string message = name() + ": " + doing + ": " + core::errnoText(error);
     if (const std::string hint = hintFor(error, config_.address); !hint.empty())
         message += " (" + hint + ")";
     // The first failure of a run is a warning; repeats while it stays broken are debug.

@@ -68,13 +68,13 @@ private:
     tl::expected<void, DeviceError> openBus();
     bool initialise();
     bool uploadGlyph(int slot);
-    bool send(std::uint8_t port);
+    bool send(std::uint8_t value);
     bool nibble(std::uint8_t value, bool rs);
     bool instruction(std::uint8_t byte);
     bool character(std::uint8_t byte);
     std::uint8_t port(std::uint8_t nibble, bool rs, bool en) const;
     std::uint8_t address(int row, int column) const;
-    std::uint8_t following(std::uint8_t address) const;
+    std::uint8_t following(std::uint8_t at) const;
     tl::unexpected<DeviceError> fail(const std::string& doing, int error);
     void recovered();
 

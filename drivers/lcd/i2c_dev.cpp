@@ -12,6 +12,7 @@ static_assert(kSetAddress == I2C_SLAVE && kFunctions == I2C_FUNCS && kSmbus == I
 
 int setAddress(Sys& sys, int fd, int address) {
     // I2C_SLAVE takes the address itself, not a pointer to it.
+    // NOLINTNEXTLINE(performance-no-int-to-ptr): the ioctl's argument is the address, by value
     return sys.ioctl(fd, I2C_SLAVE, reinterpret_cast<void*>(static_cast<std::uintptr_t>(address)));
 }
 

@@ -80,7 +80,9 @@ void TerminalDisplay::draw() {
         if (ansi_ && !backlight_)
             text += "\x1b[2m";
         for (int column = 0; column < columns_; ++column)
-            text += render(cells_[static_cast<std::size_t>(row * columns_ + column)]);
+            text +=
+                render(cells_[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) +
+                              static_cast<std::size_t>(column)]);
         if (ansi_ && !backlight_)
             text += "\x1b[22m";
         text += ansi_ ? "|\x1b[K\n" : "|\n";
