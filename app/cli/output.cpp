@@ -184,6 +184,7 @@ std::vector<TableRow> tableRows(std::span<const Row> rows, const ranging::Distan
     };
 
     std::vector<TableRow> table;
+    table.reserve(byActual.size() + unknown.size());
     for (const auto& [actual, group] : byActual)
         table.push_back(summarizeGroup(actual, group));
     for (const auto& group : unknown)

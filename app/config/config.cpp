@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
-#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -14,6 +13,7 @@
 #include "app/config/schema.h"
 #include "app/config/toml_reader.h"
 #include "app/telemetry/settings.h"
+#include "base/core/errno_text.h"
 #include "base/core/regular_file.h"
 #include "base/log/log.h"
 
@@ -184,6 +184,9 @@ private:
         out << "(" << lo << ".." << hi << ")";
         return out.str();
     }
+    static std::string range(long lo, long hi) { // as a double prints it, as before
+        return range(static_cast<double>(lo), static_cast<double>(hi));
+    }
 
     static std::string suggestion(const std::string& key, const std::set<std::string>& known) {
         std::string best;
@@ -348,11 +351,11 @@ tl::expected<std::string, std::string> readText(const std::filesystem::path& pat
                               std::to_string(kMaxTomlBytes >> 10) + " KiB)");
     std::ifstream in(path, std::ios::binary);
     if (!in)
-        return tl::unexpected(path.string() + ": cannot open: " + std::strerror(errno));
+        return tl::unexpected(path.string() + ": cannot open: " + core::errnoText(errno));
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad())
-        return tl::unexpected(path.string() + ": read error: " + std::strerror(errno));
+        return tl::unexpected(path.string() + ": read error: " + core::errnoText(errno));
     return text.str();
 }
 

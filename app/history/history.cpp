@@ -16,6 +16,7 @@
 
 #include "app/history/sha256.h"
 #include "app/history/timestamp.h"
+#include "base/core/errno_text.h"
 #include "base/core/regular_file.h"
 
 namespace rangefinder::history {
@@ -114,7 +115,7 @@ HistoryError sqliteError(sqlite3* db, const std::filesystem::path& path, int cod
     std::string message =
         what + ": " + detail + " (" + codeName(code) + ", code " + std::to_string(code) + ")";
     if (const int sysErrno = db ? sqlite3_system_errno(db) : 0; sysErrno != 0)
-        message += ", " + std::string(std::strerror(sysErrno));
+        message += ", " + std::string(core::errnoText(sysErrno));
     return makeError(kindOfSqliteCode(code), path, message, code);
 }
 
@@ -203,6 +204,7 @@ tl::expected<DbHandle, HistoryError> openWith(const std::filesystem::path& path,
 
 std::filesystem::path defaultPath() {
     // systemd sets STATE_DIRECTORY to the StateDirectory= folders, colon-separated.
+    // NOLINTNEXTLINE(concurrency-mt-unsafe): a start-up read; the one setenv (libcamera) runs once
     if (const char* dirs = std::getenv("STATE_DIRECTORY"); dirs && *dirs) {
         std::string first(dirs);
         first = first.substr(0, first.find(':'));

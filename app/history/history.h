@@ -46,6 +46,8 @@ public:
     static tl::expected<History, HistoryError> openReadOnly(const std::filesystem::path& path,
                                                             const HistoryOptions& options = {});
 
+    History(const History&) = delete;
+    History& operator=(const History&) = delete;
     History(History&&) noexcept = default;
     History& operator=(History&&) noexcept = default;
     ~History() = default;

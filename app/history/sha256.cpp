@@ -7,7 +7,7 @@
 namespace rangefinder::history {
 
 std::string sha256Hex(std::string_view text) {
-    sha256_ctx ctx;
+    sha256_ctx ctx{};
     sha256_init(&ctx);
     sha256_update(&ctx, text.size(), reinterpret_cast<const std::uint8_t*>(text.data()));
     std::uint8_t digest[SHA256_DIGEST_SIZE];

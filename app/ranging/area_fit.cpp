@@ -71,7 +71,7 @@ tl::expected<PinholeFit, std::string> fitPinhole(std::span<const double> distanc
             std::string("the pinhole model needs pairs at two or more distances"));
     // r = F u - e with u = 1 / d: ordinary least squares of a straight line.
     double su = 0, sr = 0, suu = 0, sur = 0;
-    const double n = static_cast<double>(areas.size());
+    const auto n = static_cast<double>(areas.size());
     for (std::size_t i = 0; i < areas.size(); ++i) {
         if (!(distancesCm[i] > 0) || !(areas[i] > 0))
             return tl::unexpected(std::string("distances and areas must be positive"));

@@ -105,7 +105,7 @@ Reading combine(std::span<const PairReading> pairs, const DistanceModel& model,
         reading.widthCm = summarize(widths);
         reading.heightCm = summarize(heights);
         reading.distanceCm = reading.distance.mean;
-        const double n = static_cast<double>(reading.measured);
+        const auto n = static_cast<double>(reading.measured);
         reading.uncertaintyCm =
             std::max(reading.distance.standardError, std::sqrt(sumVariance / n) / std::sqrt(n));
         reading.status =

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -18,6 +17,7 @@
 #include "app/telemetry/messages.h"
 #include "app/telemetry/mqtt_connection.h"
 #include "app/telemetry/outbox_pump.h"
+#include "base/core/errno_text.h"
 #include "base/log/log.h"
 
 namespace rangefinder::telemetry {
@@ -50,6 +50,7 @@ tl::expected<std::optional<std::string>, std::string>
 readPassword(const std::string& passwordFile) {
     std::filesystem::path path = passwordFile;
     if (path.empty()) {
+        // NOLINTNEXTLINE(concurrency-mt-unsafe): a start-up read; one setenv (libcamera) runs once
         const char* dir = std::getenv("CREDENTIALS_DIRECTORY");
         if (!dir || !*dir)
             return std::optional<std::string>();
@@ -61,7 +62,7 @@ readPassword(const std::string& passwordFile) {
     std::ifstream in(path, std::ios::binary);
     if (!in)
         return tl::unexpected(path.string() +
-                              ": cannot read the MQTT password: " + std::strerror(errno));
+                              ": cannot read the MQTT password: " + core::errnoText(errno));
     std::ostringstream text;
     text << in.rdbuf();
     std::string password = text.str();
@@ -393,7 +394,7 @@ tl::expected<std::unique_ptr<Publisher>, std::string> Publisher::start(Publisher
     p->wakeFd_ = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
     p->statusFd_ = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
     if (p->wakeFd_ < 0 || p->statusFd_ < 0)
-        return tl::unexpected(std::string("eventfd: ") + std::strerror(errno));
+        return tl::unexpected(std::string("eventfd: ") + core::errnoText(errno));
     p->worker_ =
         std::make_unique<Worker>(std::move(options), std::move(*history), p->wakeFd_, p->statusFd_);
     p->thread_ = std::thread([w = p->worker_.get()] { w->run(); });
@@ -408,11 +409,11 @@ Publisher::~Publisher() {
         ::close(statusFd_);
 }
 
-void Publisher::wake() {
+void Publisher::wake() const {
     signalFd(wakeFd_);
 }
 
-void Publisher::takeStatusEvent() {
+void Publisher::takeStatusEvent() const {
     drainFd(statusFd_);
 }
 

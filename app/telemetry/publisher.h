@@ -48,10 +48,10 @@ public:
     Publisher(const Publisher&) = delete;
     Publisher& operator=(const Publisher&) = delete;
 
-    void wake(); // a reading was committed: send it (never blocks)
+    void wake() const; // a reading was committed: send it (never blocks)
     // Readable when status() changed; read() it empty with takeStatusEvent().
     int statusFd() const { return statusFd_; }
-    void takeStatusEvent();
+    void takeStatusEvent() const;
     PublisherStatus status() const;
     // Publishes "offline" (a clean stop: the broker drops the will), commits the marks of
     // what was acknowledged, disconnects and joins the thread; waits at most about a second

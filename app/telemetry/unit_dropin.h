@@ -26,6 +26,6 @@ brokerAddresses(const std::string& host, const std::string& resolvConf = "/etc/r
 // these addresses (IPAddressAllow= over the unit's IPAddressDeny=any) and only the address
 // families they use; none at all for a unix socket. With a user and no password file, the
 // password comes as the credential mqtt-password from /etc/rangefinder/mqtt-password.
-std::string unitDropIn(const MqttSettings& settings, const BrokerAddresses& broker);
+std::string unitDropIn(const MqttSettings& m, const BrokerAddresses& broker);
 
 } // namespace rangefinder::telemetry

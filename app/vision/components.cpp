@@ -61,7 +61,7 @@ void ComponentLabeller::summarise(int blocksPerRow) {
         if (top == i)
             order_.push_back(i);
         Sums& s = sums_[top];
-        const std::uint64_t n = std::uint64_t(r.x1 - r.x0);
+        const auto n = std::uint64_t(r.x1 - r.x0);
         s.area += n;
         s.x += std::uint64_t(r.x0 + r.x1 - 1) * n / 2;
         s.y += std::uint64_t(r.y) * n;
@@ -77,7 +77,7 @@ void ComponentLabeller::summarise(int blocksPerRow) {
     stats_.resize(order_.size());
     for (int k = 0; k < int(order_.size()); ++k) {
         const Sums& s = sums_[order_[k]];
-        const double area = double(s.area);
+        const auto area = double(s.area);
         stats_[k] = {int(s.area),
                      {double(s.x) / area, double(s.y) / area},
                      {s.left, s.top, s.right - s.left + 1, s.bottom - s.top + 1}};

@@ -42,7 +42,7 @@ void bitZones(const cv::Mat& target, int erosionRadiusPx, EdgeBuffers& b) {
 // Adds (sign 1) or takes away (-1) row y's ring pixels to the sums down the columns.
 void addRingRow(EdgeBuffers& b, const cv::Mat& value, int y, double sign) {
     const std::uint64_t* ring = b.ring.row(y);
-    const float* v = value.ptr<float>(y);
+    const auto* v = value.ptr<float>(y);
     for (int w = 0; w < b.ring.words(); ++w)
         for (std::uint64_t bits = ring[w]; bits != 0; bits &= bits - 1) {
             const int x = 64 * w + std::countr_zero(bits);
@@ -102,7 +102,7 @@ void linearValues(const cv::Mat& bgr, cv::Mat& value) {
     value.create(bgr.size(), CV_32F);
     for (int y = 0; y < bgr.rows; ++y) {
         const auto* px = bgr.ptr<cv::Vec3b>(y);
-        float* v = value.ptr<float>(y);
+        auto* v = value.ptr<float>(y);
         for (int x = 0; x < bgr.cols; ++x)
             v[x] = lut[px[x][0]] + lut[px[x][1]];
     }
@@ -113,7 +113,7 @@ bool meanOver(const cv::Mat& value, const BitMask& mask, float& mean) {
     double sum = 0;
     long count = 0;
     for (int y = 0; y < value.rows; ++y) {
-        const float* v = value.ptr<float>(y);
+        const auto* v = value.ptr<float>(y);
         const std::uint64_t* m = mask.row(y);
         for (int w = 0; w < mask.words(); ++w)
             for (std::uint64_t bits = m[w]; bits != 0; bits &= bits - 1)
@@ -137,7 +137,7 @@ float coverage(float v, float sum, float count, float around, float scale) {
 void coverageRows(cv::Mat& value, float around, float scale, EdgeBuffers& b) {
     b.positive.resize(value.cols, value.rows);
     for (int y = 0; y < value.rows; ++y) {
-        float* v = value.ptr<float>(y);
+        auto* v = value.ptr<float>(y);
         const float* sum = b.sum.ptr<float>(y);
         const float* count = b.count.ptr<float>(y);
         std::uint64_t* positive = b.positive.row(y);
@@ -183,7 +183,7 @@ void crossings(const cv::Mat& coverage, cv::Point origin, const EdgeBuffers& b, 
     for (int y = 0; y < h; ++y) {
         const std::uint64_t *near = b.near.row(y), *pos = b.positive.row(y);
         const bool last = y + 1 == h;
-        const float* v = coverage.ptr<float>(y);
+        const auto* v = coverage.ptr<float>(y);
         for (int i = 0; i < words; ++i) {
             const std::uint64_t nextNear = near[i] >> 1 | (i + 1 < words ? near[i + 1] << 63 : 0);
             const std::uint64_t nextPos = pos[i] >> 1 | (i + 1 < words ? pos[i + 1] << 63 : 0);

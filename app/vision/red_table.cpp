@@ -21,7 +21,7 @@ constexpr std::size_t kWords = (std::size_t(1) << 24) / 64;
 cv::Mat colourChunk(core::PixelFormat format) {
     cv::Mat chunk(256, 256, format == core::PixelFormat::Bgr ? CV_8UC3 : CV_8UC2);
     for (int c1 = 0; c1 < 256; ++c1) {
-        std::uint8_t* p = chunk.ptr<std::uint8_t>(c1);
+        auto* p = chunk.ptr<std::uint8_t>(c1);
         for (int c2 = 0; c2 < 256; ++c2) {
             if (format == core::PixelFormat::Bgr) {
                 p[3 * c2 + 1] = std::uint8_t(c1);
