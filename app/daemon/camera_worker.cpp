@@ -3,11 +3,11 @@
 #include "app/daemon/camera_worker.h"
 
 #include <cerrno>
-#include <cstring>
 
 #include <sys/eventfd.h>
 #include <unistd.h>
 
+#include "base/core/errno_text.h"
 #include "base/log/log.h"
 #include "drivers/camera/frame_convert.h"
 
@@ -30,10 +30,10 @@ CameraWorker::~CameraWorker() {
 tl::expected<void, std::string> CameraWorker::run() {
     const int fd = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
     if (fd < 0)
-        return tl::unexpected(std::string("eventfd: ") + std::strerror(errno));
+        return tl::unexpected(std::string("eventfd: ") + core::errnoText(errno));
     eventFd_ = drivers::UniqueFd(drivers::Sys::real(), fd);
     heartbeat_ = core::monotonicNow();
-    thread_ = std::jthread([this](std::stop_token stop) { loop(stop); });
+    thread_ = std::jthread([this](const std::stop_token& stop) { loop(stop); });
     return {};
 }
 
@@ -89,7 +89,7 @@ void CameraWorker::back(core::Side side) {
     post(CameraBack{side});
 }
 
-void CameraWorker::loop(std::stop_token stop) {
+void CameraWorker::loop(const std::stop_token& stop) {
     ranging::PairMeter meter(model_, settings_.vision);
     lastPair_ = core::monotonicNow();
     while (!stop.stop_requested()) {
@@ -100,7 +100,7 @@ void CameraWorker::loop(std::stop_token stop) {
 }
 
 // Starts or stops the cameras as asked; false when there is nothing to capture this round.
-bool CameraWorker::waitForWork(std::stop_token stop) {
+bool CameraWorker::waitForWork(const std::stop_token& stop) {
     auto logger = log::get(log::Category::Camera);
     bool want;
     {

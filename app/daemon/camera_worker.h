@@ -67,8 +67,8 @@ public:
     core::Time heartbeat() const { return heartbeat_.load(); }
 
 private:
-    void loop(std::stop_token stop);
-    bool waitForWork(std::stop_token stop); // false: idle, nothing to capture this round
+    void loop(const std::stop_token& stop);
+    bool waitForWork(const std::stop_token& stop); // false: idle, nothing to capture this round
     void capture(ranging::PairMeter& meter);
     void failed(const drivers::StereoError& error);
     appliance::Sample sample(const drivers::StereoFrame& pair, ranging::PairMeter& meter) const;

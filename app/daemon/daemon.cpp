@@ -39,6 +39,7 @@ std::string settingsName(const config::Config& c) {
 
 ReadingReporter::ReadingReporter(ServiceManager& service, bool journal)
     : service_(service), journal_(journal) {
+    // NOLINTNEXTLINE(concurrency-mt-unsafe): a start-up read; the one setenv (libcamera) runs once
     if (const char* fd = std::getenv("RANGEFINDER_COMMITTED_FD"); fd && *fd)
         committedFd_ = std::atoi(fd);
 }
@@ -173,9 +174,8 @@ tl::expected<void, std::string> Daemon::start() {
 
 tl::expected<void, std::string> Daemon::watchCameras() {
     // Without this watch the daemon would say READY and never see a frame.
-    return loop_.watch(worker_->fd(), [this] { onCameraEvents(); }).map_error([](std::string e) {
-        return "watching the capture thread: " + e;
-    });
+    return loop_.watch(worker_->fd(), [this] { onCameraEvents(); })
+        .map_error([](const std::string& e) { return "watching the capture thread: " + e; });
 }
 
 void Daemon::onCameraEvents() {

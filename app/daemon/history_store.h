@@ -14,7 +14,7 @@
 namespace rangefinder::daemon {
 
 // The history row of a finished reading (pure: tested on its own).
-history::HistoryRecord toRecord(const appliance::Completed& reading, std::int64_t unixMs,
+history::HistoryRecord toRecord(const appliance::Completed& done, std::int64_t unixMs,
                                 std::optional<double> latencyMs, const std::string& config);
 
 class HistoryStore final : public appliance::Store {
@@ -27,7 +27,8 @@ public:
     [[nodiscard]] tl::expected<void, std::string> open(const std::filesystem::path& path,
                                                        const history::HistoryOptions& options = {});
 
-    tl::expected<std::int64_t, appliance::SaveError> save(const appliance::Completed& r) override;
+    tl::expected<std::int64_t, appliance::SaveError>
+    save(const appliance::Completed& done) override;
 
     // Retries the readings waiting after a failure (disk full); call it from a timer.
     void retry();

@@ -7,7 +7,9 @@
 #include "app/daemon/daemon.h"
 #include "app/version/version.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int parseAndRun(int argc, char** argv) {
     rangefinder::daemon::DaemonOptions options;
     CLI::App app{"rangefinderd: the handheld stereo rangefinder's daemon"};
     app.name("rangefinderd");
@@ -39,8 +41,14 @@ int main(int argc, char** argv) {
     options.config = config;
     options.demo = demo;
     options.stateDir = state;
-    try {
-        return rangefinder::daemon::runDaemon(options);
+    return rangefinder::daemon::runDaemon(options);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try { // what the daemon or the option parser's set-up throws ends it with 1, not abort()
+        return parseAndRun(argc, argv);
     } catch (const std::exception& e) {
         std::cerr << "rangefinderd: fatal: " << e.what() << "\n";
         return 1;

@@ -15,7 +15,7 @@ public:
 
     // One folder per reading, named by its UTC time: left_/right_NNNNNN.png and a manifest
     // with the distance and status of each pair.
-    tl::expected<std::string, std::string> record(const appliance::Completed& reading) override;
+    tl::expected<std::string, std::string> record(const appliance::Completed& done) override;
 
 private:
     std::filesystem::path dir_;

@@ -6,7 +6,6 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 
 #include <sys/stat.h>
 #include <sys/uio.h>
@@ -15,11 +14,13 @@
 #include <systemd/sd-journal.h>
 #include <unistd.h>
 
+#include "base/core/errno_text.h"
 #include "base/log/log.h"
 
 namespace rangefinder::daemon {
 
 ServiceManager::ServiceManager() {
+    // NOLINTNEXTLINE(concurrency-mt-unsafe): a start-up read; the one setenv (libcamera) runs once
     const char* socket = std::getenv("NOTIFY_SOCKET");
     notifying_ = socket && *socket;
     uint64_t usec = 0;
@@ -48,6 +49,7 @@ void ServiceManager::stopping() {
 }
 
 bool stderrIsJournal() {
+    // NOLINTNEXTLINE(concurrency-mt-unsafe): a start-up read; the one setenv (libcamera) runs once
     const char* stream = std::getenv("JOURNAL_STREAM");
     if (!stream)
         return false;
@@ -143,15 +145,15 @@ void LogindPower::powerOff() {
     sd_bus* bus = nullptr;
     int r = sd_bus_open_system(&bus);
     if (r < 0) {
-        logger->error("power off: cannot reach the system bus: {}", std::strerror(-r));
+        logger->error("power off: cannot reach the system bus: {}", core::errnoText(-r));
         return;
     }
-    sd_bus_error error = SD_BUS_ERROR_NULL;
+    sd_bus_error error{}; // SD_BUS_ERROR_NULL without its C compound literal
     r = sd_bus_call_method(bus, "org.freedesktop.login1", "/org/freedesktop/login1",
                            "org.freedesktop.login1.Manager", "PowerOff", &error, nullptr, "b", 0);
     if (r < 0)
         logger->error("power off: logind refused: {}",
-                      error.message ? error.message : std::strerror(-r));
+                      error.message ? error.message : core::errnoText(-r));
     else
         logger->warn("power off requested (very long press)");
     sd_bus_error_free(&error);

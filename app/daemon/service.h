@@ -38,13 +38,13 @@ bool stderrIsJournal();
 // The journal entry of a reading: MESSAGE plus RANGEFINDER_* fields (status, distance,
 // spread, pairs, areas, latency from the trigger to the LCD, pair skew, method, continuous,
 // history id or -1), each "KEY=value".
-std::vector<std::string> journalFields(const appliance::Completed& reading,
+std::vector<std::string> journalFields(const appliance::Completed& done,
                                        const appliance::Saved& saved);
 // Its MESSAGE: "reading ok 32.58 cm +-0.02 (s/sqrt(n)) n=10/10 latency 12.3 ms".
-std::string readingMessage(const appliance::Completed& reading, const appliance::Saved& saved);
+std::string readingMessage(const appliance::Completed& done, const appliance::Saved& saved);
 
 // One entry per reading: to the journal with its fields, or as the message on stderr.
-void logReading(const appliance::Completed& reading, const appliance::Saved& saved, bool journal);
+void logReading(const appliance::Completed& done, const appliance::Saved& saved, bool journal);
 
 // At shutdown, readings that waited for the history (a full disk) and are lost: an error on
 // stderr, or a journal entry with RANGEFINDER_EVENT=readings_lost, RANGEFINDER_LOST=N.

@@ -3,11 +3,11 @@
 #include "app/daemon/telemetry_part.h"
 
 #include <cstdio>
-#include <cstring>
 
 #include <systemd/sd-id128.h>
 
 #include "app/version/version.h"
+#include "base/core/errno_text.h"
 #include "base/log/log.h"
 #include "ui/screens.h"
 
@@ -15,12 +15,12 @@ namespace rangefinder::daemon {
 
 tl::expected<std::string, std::string> deviceIdFromMachineId() {
     // A fixed application id: the same machine always gets the same device id.
-    constexpr sd_id128_t kApp =
-        SD_ID128_MAKE(7a, 3c, 51, 0e, 9b, 24, 4f, 6d, 8e, 12, c4, 5a, 0b, 77, e3, 19);
+    constexpr sd_id128_t kApp = // SD_ID128_MAKE without its C compound literal
+        SD_ID128_ARRAY(7a, 3c, 51, 0e, 9b, 24, 4f, 6d, 8e, 12, c4, 5a, 0b, 77, e3, 19);
     sd_id128_t id;
     if (const int r = sd_id128_get_machine_app_specific(kApp, &id); r < 0)
         return tl::unexpected(std::string("cannot derive a device id from /etc/machine-id (") +
-                              std::strerror(-r) + "): set mqtt.device");
+                              core::errnoText(-r) + "): set mqtt.device");
     char hex[SD_ID128_STRING_MAX];
     sd_id128_to_string(id, hex);
     return "rf-" + std::string(hex, 12);
