@@ -59,7 +59,7 @@ std::optional<std::string> itemError(std::string_view item) {
     const auto eq = item.find('=');
     const std::string_view level = eq == std::string_view::npos ? item : item.substr(eq + 1);
     if (item.empty() || eq == 0 || !isLevel(level))
-        return "is not a level spec like \"info\" or \"warn,Camera=debug\"";
+        return R"(is not a level spec like "info" or "warn,Camera=debug")";
     if (eq != std::string_view::npos && !isCategory(item.substr(0, eq)))
         return "names the unknown category \"" + std::string(item.substr(0, eq)) + "\" (" +
                categoryList() + ")";

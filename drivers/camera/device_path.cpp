@@ -28,12 +28,12 @@ int readIndex(const fs::path& classEntry) {
 
 // The number N of "videoN" (for ordering); -1 when it is not such a name.
 long nodeNumber(const std::string& name) {
-    constexpr std::string_view prefix = "video";
-    if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size())
+    constexpr std::string_view kPrefix = "video";
+    if (name.rfind(kPrefix, 0) != 0 || name.size() == kPrefix.size())
         return -1;
     long n = -1;
     const char* end = name.data() + name.size();
-    auto [ptr, ec] = std::from_chars(name.data() + prefix.size(), end, n);
+    auto [ptr, ec] = std::from_chars(name.data() + kPrefix.size(), end, n);
     return ec == std::errc() && ptr == end ? n : -1;
 }
 
@@ -128,6 +128,7 @@ std::vector<std::string> videoNodes(const DevicePaths& paths) {
     }
     std::sort(nodes.begin(), nodes.end());
     std::vector<std::string> out;
+    out.reserve(nodes.size());
     for (auto& [n, path] : nodes)
         out.push_back(std::move(path));
     return out;

@@ -8,8 +8,10 @@
 namespace rangefinder::drivers {
 namespace {
 
+constexpr auto kZero = std::chrono::nanoseconds::zero();
+
 std::chrono::nanoseconds absolute(std::chrono::nanoseconds d) {
-    return d < d.zero() ? -d : d;
+    return d < kZero ? -d : d;
 }
 
 } // namespace
@@ -23,8 +25,8 @@ void FramePairer::push(core::Side side, Frame frame) {
     if (t.lastTime) {
         const auto interval = frame.time - *t.lastTime;
         // A smoothed interval; gaps of a second or more (a reopen) say nothing of the rate.
-        if (interval > interval.zero() && interval < std::chrono::seconds(1))
-            t.period = t.period == t.period.zero() ? interval : (t.period * 7 + interval) / 8;
+        if (interval > kZero && interval < std::chrono::seconds(1))
+            t.period = t.period == kZero ? interval : (t.period * 7 + interval) / 8;
     }
     t.lastTime = frame.time;
     t.frames.push_back(std::move(frame));
@@ -38,9 +40,9 @@ std::chrono::nanoseconds FramePairer::tolerance() const {
     // Dropped frames lengthen the measured interval, never shorten it: the smaller is right.
     std::chrono::nanoseconds period{};
     for (const Track* t : {&left_, &right_})
-        if (t->period > t->period.zero() && (period == period.zero() || t->period < period))
+        if (t->period > kZero && (period == kZero || t->period < period))
             period = t->period;
-    if (period == period.zero())
+    if (period == kZero)
         period = std::chrono::nanoseconds(
             static_cast<std::int64_t>(std::llround(1e9 / std::max(1.0, settings_.nominalFps))));
     return period / 2;
@@ -60,15 +62,15 @@ std::optional<StereoFrame> FramePairer::pop() {
         if (absolute(dt) > tol) {
             // The earlier frame is too old for the other side's oldest frame, and so for
             // every later one.
-            dropFront(dt < dt.zero() ? core::Side::Left : core::Side::Right);
+            dropFront(dt < kZero ? core::Side::Left : core::Side::Right);
             continue;
         }
         // Within tolerance; but the earlier side's next frame may be closer still.
-        if (dt < dt.zero() && l.size() > 1 && absolute(l[1].time - r.front().time) < absolute(dt)) {
+        if (dt < kZero && l.size() > 1 && absolute(l[1].time - r.front().time) < absolute(dt)) {
             dropFront(core::Side::Left);
             continue;
         }
-        if (dt > dt.zero() && r.size() > 1 && absolute(l.front().time - r[1].time) < absolute(dt)) {
+        if (dt > kZero && r.size() > 1 && absolute(l.front().time - r[1].time) < absolute(dt)) {
             dropFront(core::Side::Right);
             continue;
         }

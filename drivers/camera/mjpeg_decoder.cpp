@@ -11,6 +11,9 @@ namespace rangefinder::drivers {
 
 struct MjpegDecoder::Handle {
     tjhandle tj = nullptr;
+    Handle() = default;
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
     ~Handle() {
         if (tj)
             tjDestroy(tj);
@@ -25,9 +28,9 @@ std::string failure(tjhandle handle) {
     std::string text = tjGetErrorStr2(handle);
     if (tjGetErrorCode(handle) != TJERR_WARNING)
         return "JPEG decode failed: " + text;
-    constexpr std::string_view libjpegPrefix = "Corrupt JPEG data: ";
-    if (text.starts_with(libjpegPrefix))
-        text.erase(0, libjpegPrefix.size());
+    constexpr std::string_view kLibjpegPrefix = "Corrupt JPEG data: ";
+    if (text.starts_with(kLibjpegPrefix))
+        text.erase(0, kLibjpegPrefix.size());
     return "corrupt JPEG data: " + text;
 }
 
