@@ -80,6 +80,8 @@ public:
     explicit LibcameraCamera(LibcameraSettings settings)
         : settings_(std::move(settings)), reopen_(settings_.retryInterval) {}
     ~LibcameraCamera() override { teardown(); }
+    LibcameraCamera(const LibcameraCamera&) = delete;
+    LibcameraCamera& operator=(const LibcameraCamera&) = delete;
 
     std::string name() const override {
         return "libcamera:" + (settings_.camera.empty() ? std::string("first") : settings_.camera);
