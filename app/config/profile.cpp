@@ -2,6 +2,7 @@
 // Reading and writing calibration profiles (toml++), and choosing the distance model.
 #include "app/config/profile.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -63,9 +64,11 @@ public:
             fail(*node, join(path, key), "expected a number");
             return 0;
         }
-        if (*v < lo || *v > hi)
+        if (*v < lo || *v > hi) {
             fail(*node, join(path, key),
                  formatNumber(*v) + " is outside " + formatNumber(lo) + ".." + formatNumber(hi));
+            return std::clamp(*v, lo, hi); // refused; clamped so a caller's cast stays defined
+        }
         return *v;
     }
 
@@ -203,8 +206,7 @@ std::optional<ranging::StereoCalibration> readStereo(Reader& r, const toml::tabl
         return std::nullopt;
     ranging::StereoCalibration cal;
     cal.dataset = r.text(*s, "stereo", "dataset");
-    const std::vector<double> board = r.reals(*s, "stereo", "board", 2);
-    cal.pattern = {static_cast<int>(board[0]), static_cast<int>(board[1])};
+    cal.pattern = r.size(*s, "stereo", "board");
     cal.squareMm = r.real(*s, "stereo", "square_mm", 1e-6, 1e6);
     cal.imageSize = r.size(*s, "stereo", "image_size");
     cal.views = static_cast<int>(r.real(*s, "stereo", "views", 1, 1e6));

@@ -54,7 +54,7 @@ run_one() {
     if ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         "$build/tests/fuzz/fuzz_$h" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
-        -print_final_stats=1 -artifact_prefix="$build/artifacts/$h/" \
+        -seed="${FUZZ_SEED:-1}" -print_final_stats=1 -artifact_prefix="$build/artifacts/$h/" \
         "$build/corpus/$h" "tests/fuzz/corpus/$h" >"$build/logs/$h.log" 2>&1; then
         echo "fuzz $h: ok, $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$build/logs/$h.log" |
             grep -o '[0-9]*$') runs in ${seconds} s, $(grep -oE 'cov: [0-9]+' "$build/logs/$h.log" |

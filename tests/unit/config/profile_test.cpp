@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Unit tests of calibration profiles: exact round trips, file:line errors, partial updates.
+#include <tuple>
+
 #include <gtest/gtest.h>
 
 #include "app/config/profile.h"
@@ -82,6 +84,22 @@ TEST(AProfile, NamesAMissingImageSizeOfEitherPart) {
         ASSERT_FALSE(read) << key;
         EXPECT_NE(read.error().find(std::string(key) + ": missing"), std::string::npos)
             << read.error();
+    }
+}
+
+// Found by the profile fuzzer: a count or board size beyond int was cast to int (undefined).
+TEST(AProfile, RefusesACountOrBoardBeyondItsRangeNamingIt) {
+    for (const auto& [from, to, key] :
+         {std::tuple{"views = ", "views = 222711539941\n",
+                     "stereo.views: 222711539941.0 is outside 1.0..1e+06"},
+          std::tuple{"board = ", "board = [1e20, 6]\n", "stereo.board: expected two whole"}}) {
+        std::string text = profileText({std::nullopt, stereo()});
+        const auto at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        text.replace(at, text.find('\n', at) - at + 1, to);
+        const auto read = parseProfile(text, "p.toml");
+        ASSERT_FALSE(read) << key;
+        EXPECT_NE(read.error().find(key), std::string::npos) << read.error();
     }
 }
 
