@@ -188,4 +188,8 @@ Lines disagree(Layout layout, Units units, std::optional<double> leftCm,
                                                   unitName(units)});
 }
 
+Lines tooTilted(Layout layout, double tiltDeg) {
+    return frame(layout, {"Tilted " + number(tiltDeg, 0) + " deg", "Face the disc"});
+}
+
 } // namespace rangefinder::ui

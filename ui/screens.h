@@ -65,6 +65,8 @@ Lines message(Layout layout, Message message);
 // one ("L28.1  R36.4 cm"), else what to do ("Recalibrate rig": the methods disagree).
 Lines disagree(Layout layout, Units units, std::optional<double> leftCm,
                std::optional<double> rightCm);
+// A too_tilted reading: "Tilted 52 deg" (its mean tilt, whole degrees), then "Face the disc".
+Lines tooTilted(Layout layout, double tiltDeg);
 
 // `lines` with the "not yet sent" mark (kUnsent) in the first row's rightmost free cell
 // that has a space on its left, so it never touches text: "37.4 cm     ^" before the tick.

@@ -223,6 +223,8 @@ ui::Lines Appliance::screenFor(const Completed& done, const Saved& saved) const 
     };
     if (r.status == ranging::Status::Inconsistent)
         return ui::disagree(settings_.layout, settings_.units, side(r.leftCm), side(r.rightCm));
+    if (r.status == ranging::Status::TooTilted && r.tiltDeg.n > 0)
+        return ui::tooTilted(settings_.layout, r.tiltDeg.mean);
     if (!r.distanceCm)
         return ui::message(settings_.layout, messageFor(r.status));
     const bool stored = done.kind != ReadingKind::Live;

@@ -14,6 +14,7 @@
 #include "app/cli/output.h"
 #include "app/config/profile.h"
 #include "app/ranging/area_cubic_model.h"
+#include "app/ranging/disc_pose.h"
 
 namespace rangefinder::cli {
 namespace {
@@ -43,7 +44,11 @@ void writeFits(std::ostream& out, const ranging::AreaCalibration& a) {
                   "rms(cm)", "rms(%)", "max(%)");
     out << line;
     for (const auto& [name, f] :
-         {std::pair{"pinhole_left", &a.pinholeLeft}, std::pair{"pinhole_right", &a.pinholeRight}}) {
+         {std::pair{"pinhole_left", &a.pinholeLeft}, std::pair{"pinhole_right", &a.pinholeRight},
+          std::pair{"edge_left", a.edgeLeft ? &*a.edgeLeft : nullptr},
+          std::pair{"edge_right", a.edgeRight ? &*a.edgeRight : nullptr}}) {
+        if (!f)
+            continue;
         char model[96];
         std::snprintf(model, sizeof model, "pi (%.2f / d - %.3f)^2", f->fit.focalPxCm,
                       f->fit.edgeLossPx);
@@ -166,7 +171,9 @@ int calibrate(const CalibrateOptions& opt, Streams io) {
                    << toString(r.pair.right.status) << ")\n";
             continue;
         }
-        samples.push_back({*r.actualCm, r.pair.left.blob->area, r.pair.right.blob->area});
+        samples.push_back({*r.actualCm, r.pair.left.blob->area, r.pair.right.blob->area,
+                           ranging::edgeArea(*r.pair.left.blob).value_or(0),
+                           ranging::edgeArea(*r.pair.right.blob).value_or(0)});
     }
     auto fitted = ranging::calibrateAreas(samples, measured->frameSize);
     if (!fitted) {

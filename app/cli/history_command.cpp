@@ -75,7 +75,7 @@ std::string csvField(const std::string& s) {
 void writeCsv(std::ostream& out, const std::vector<history::HistoryEntry>& entries) {
     out << "id,time,unix_ms,status,distance_cm,stddev_cm,stderr_cm,pairs,measured,left_area,"
            "left_cx,left_cy,right_area,right_cx,right_cy,model,latency_ms,skew_ms,"
-           "config_sha256,sent_unix_ms,left_distance_cm,right_distance_cm,dropped\n";
+           "config_sha256,sent_unix_ms,left_distance_cm,right_distance_cm,dropped,tilt_deg\n";
     for (const auto& e : entries) {
         const history::HistoryRecord& r = e.record;
         const std::string fields[] = {std::to_string(e.id),
@@ -101,7 +101,8 @@ void writeCsv(std::ostream& out, const std::vector<history::HistoryEntry>& entri
                                                         : std::string(),
                                       number(r.left.distanceCm),
                                       number(r.right.distanceCm),
-                                      r.dropped};
+                                      r.dropped,
+                                      number(r.tiltDeg)};
         for (std::size_t i = 0; i < std::size(fields); ++i)
             out << (i ? "," : "") << csvField(fields[i]);
         out << "\n";

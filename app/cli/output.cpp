@@ -77,6 +77,7 @@ Json pairJson(const ranging::PairReading& pair, std::optional<double> actualCm) 
                            {"uncertainty_cm", rounded(m.uncertaintyCm, 4)},
                            {"in_span", m.inSpan}});
     j["methods"] = methods;
+    j["tilt_deg"] = pair.tiltDeg ? Json(rounded(*pair.tiltDeg, 2)) : Json(nullptr);
     if (pair.size) {
         j["size_cm"] = {{"width", rounded(pair.size->widthCm, 3)},
                         {"height", rounded(pair.size->heightCm, 3)}};
@@ -109,6 +110,8 @@ std::string pairText(const ranging::PairReading& pair, std::optional<double> act
         s += "  [" + pair.method + "]";
     for (const std::string& m : pair.dropped)
         s += "  dropped " + m;
+    if (pair.tiltDeg)
+        s += "  tilt " + fixed(*pair.tiltDeg, 1) + " deg";
     if (pair.status == ranging::Status::Inconsistent && pair.leftCm && pair.rightCm)
         s += "  (cameras " + fixed(*pair.leftCm, 2) + " / " + fixed(*pair.rightCm, 2) + " cm)";
     auto side = [](const vision::Detection& d) {
@@ -143,12 +146,13 @@ std::vector<TableRow> tableRows(std::span<const Row> rows, const ranging::Distan
         t.pairs = group.size();
         std::vector<ranging::PairReading> pairs;
         std::vector<double> distances, lefts, rights, lxs, lys, rxs, rys;
-        std::size_t inconsistent = 0;
+        std::size_t inconsistent = 0, tilted = 0;
         for (const Row* r : group) {
             pairs.push_back(r->pair);
             if (!r->pair.distanceCm)
                 continue;
             inconsistent += r->pair.status == ranging::Status::Inconsistent ? 1 : 0;
+            tilted += r->pair.status == ranging::Status::TooTilted ? 1 : 0;
             distances.push_back(*r->pair.distanceCm);
             const vision::Blob& l = *r->pair.left.blob;
             const vision::Blob& rt = *r->pair.right.blob;
@@ -190,6 +194,8 @@ std::vector<TableRow> tableRows(std::span<const Row> rows, const ranging::Distan
                                                         : ranging::Status::OutOfRange;
         if (2 * inconsistent > distances.size())
             t.status = ranging::Status::Inconsistent; // most of its pairs are
+        else if (2 * tilted > distances.size())
+            t.status = ranging::Status::TooTilted;
         return t;
     };
 

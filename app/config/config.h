@@ -27,6 +27,7 @@ struct RangingSettings {
     ranging::AreaFit areaFit = ranging::AreaFit::Pinhole;        // with a profile: which area fit
     ranging::Methods methods = ranging::Methods::All;            // with a profile: which methods
     double consistencySigma = ranging::kDefaultConsistencySigma; // ranging/consistency.h
+    double maxTiltDeg = ranging::kDefaultMaxTiltDeg;             // ranging/disc_pose.h
 };
 
 struct HistorySettings {

@@ -54,6 +54,12 @@ public:
         return node->as_table();
     }
 
+    // A table that may be missing (nullptr then, no error).
+    const toml::table* optionalTable(const toml::table& parent, const std::string& path,
+                                     const std::string& key) {
+        return parent.get(key) ? table(parent, path, key) : nullptr;
+    }
+
     double real(const toml::table& t, const std::string& path, const std::string& key, double lo,
                 double hi) {
         const toml::node* node = get(t, path, key);
@@ -148,6 +154,15 @@ ranging::FitResiduals residuals(Reader& r, const toml::table& t, const std::stri
     return f;
 }
 
+ranging::FittedPinhole readPinhole(Reader& r, const toml::table& t, const std::string& path) {
+    ranging::FittedPinhole fitted;
+    fitted.fit.focalPxCm = r.real(t, path, "focal_px_cm", 1e-9, 1e9);
+    fitted.fit.edgeLossPx = r.real(t, path, "edge_loss_px", -1e6, 1e6);
+    fitted.residuals = residuals(r, t, path);
+    r.checkUnknown(t, path);
+    return fitted;
+}
+
 std::optional<ranging::AreaCalibration> readArea(Reader& r, const toml::table& root) {
     const toml::table* a = r.table(root, "", "area");
     if (!a)
@@ -159,15 +174,14 @@ std::optional<ranging::AreaCalibration> readArea(Reader& r, const toml::table& r
     cal.pairs = static_cast<std::size_t>(r.real(*a, "area", "pairs", 1, 1e9));
     cal.distances = static_cast<std::size_t>(r.real(*a, "area", "distances", 1, 1e9));
     for (const auto& [name, fitted] : {std::pair{"pinhole_left", &cal.pinholeLeft},
-                                       std::pair{"pinhole_right", &cal.pinholeRight}}) {
-        const std::string path = std::string("area.") + name;
-        if (const toml::table* t = r.table(*a, "area", name)) {
-            fitted->fit.focalPxCm = r.real(*t, path, "focal_px_cm", 1e-9, 1e9);
-            fitted->fit.edgeLossPx = r.real(*t, path, "edge_loss_px", -1e6, 1e6);
-            fitted->residuals = residuals(r, *t, path);
-            r.checkUnknown(*t, path);
-        }
-    }
+                                       std::pair{"pinhole_right", &cal.pinholeRight}})
+        if (const toml::table* t = r.table(*a, "area", name))
+            *fitted = readPinhole(r, *t, std::string("area.") + name);
+    // Optional: profiles made before the edge fits (or without edges) have none.
+    for (const auto& [name, fitted] :
+         {std::pair{"edge_left", &cal.edgeLeft}, std::pair{"edge_right", &cal.edgeRight}})
+        if (const toml::table* t = r.optionalTable(*a, "area", name))
+            *fitted = readPinhole(r, *t, std::string("area.") + name);
     for (const auto& [name, fitted] :
          {std::pair{"cubic_centre", &cal.cubicCentre}, std::pair{"cubic_left", &cal.cubicLeft},
           std::pair{"cubic_right", &cal.cubicRight}}) {
@@ -341,9 +355,16 @@ std::string profileText(const Profile& p) {
             << "# the calibrated span: nearest and farthest calibration distance\n"
             << "span_cm = " << array({a->span.minCm, a->span.maxCm}) << "\n"
             << "pairs = " << a->pairs << "\ndistances = " << a->distances << "\n";
-        for (const auto& [name, f] : {std::pair{"pinhole_left", &a->pinholeLeft},
-                                      std::pair{"pinhole_right", &a->pinholeRight}}) {
-            out << "\n# area = pi * (focal_px_cm / d - edge_loss_px)^2; residuals of d over the "
+        for (const auto& [name, f] :
+             {std::pair{"pinhole_left", &a->pinholeLeft},
+              std::pair{"pinhole_right", &a->pinholeRight},
+              std::pair{"edge_left", a->edgeLeft ? &*a->edgeLeft : nullptr},
+              std::pair{"edge_right", a->edgeRight ? &*a->edgeRight : nullptr}}) {
+            if (!f)
+                continue;
+            out << "\n# "
+                << (f == &a->pinholeLeft || f == &a->pinholeRight ? "area" : "edge ellipse area")
+                << " = pi * (focal_px_cm / d - edge_loss_px)^2; residuals of d over the "
                    "calibration pairs\n[area."
                 << name << "]\nfocal_px_cm = " << formatNumber(f->fit.focalPxCm)
                 << "\nedge_loss_px = " << formatNumber(f->fit.edgeLossPx) << "\n";
@@ -423,8 +444,9 @@ tl::expected<std::unique_ptr<ranging::DistanceModel>, std::string> makeModel(con
     auto profile = readProfile(path);
     if (!profile)
         return tl::unexpected(where + profile.error());
-    auto model = ranging::makeCalibratedModel(profile->area, profile->stereo, r.areaFit, r.methods,
-                                              ranging::ConsistencyRule{r.consistencySigma});
+    auto model =
+        ranging::makeCalibratedModel(profile->area, profile->stereo, r.areaFit, r.methods,
+                                     ranging::ConsistencyRule{r.consistencySigma}, r.maxTiltDeg);
     if (!model)
         return tl::unexpected(where + path.string() + ": " + model.error());
     return std::move(*model);

@@ -58,6 +58,9 @@ void describe(Config& c, Binder& b) {
              "two cameras' (or methods') distances further apart than this many combined sigmas\n"
              "disagree: a method the majority disagrees with is left out, and without a\n"
              "majority the reading is \"inconsistent\"");
+    b.number("max_tilt_deg", c.ranging.maxTiltDeg, 0, ranging::kMaxTiltDegLimit,
+             "with a profile that has a stereo calibration: a disc turned further than this from\n"
+             "facing the rig (degrees) is measured but \"too_tilted\", not \"ok\"");
 
     appliance::ApplianceSettings& a = c.appliance;
     b.section("measure", "What a press of the trigger does.");

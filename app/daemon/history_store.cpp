@@ -36,7 +36,7 @@ history::HistoryRecord toRecord(const appliance::Completed& done, std::int64_t u
         double lx = 0, ly = 0, rx = 0, ry = 0;
         std::size_t n = 0;
         for (const appliance::Sample& s : done.samples)
-            if (s.pair.distanceCm && s.pair.status != ranging::Status::Inconsistent) {
+            if (s.pair.distanceCm && !ranging::withheld(s.pair.status)) {
                 lx += s.pair.left.blob->centroid.x;
                 ly += s.pair.left.blob->centroid.y;
                 rx += s.pair.right.blob->centroid.x;
@@ -56,6 +56,8 @@ history::HistoryRecord toRecord(const appliance::Completed& done, std::int64_t u
     rec.latencyMs = latencyMs;
     rec.model = done.method;
     rec.dropped = r.dropped;
+    if (r.tiltDeg.n > 0)
+        rec.tiltDeg = r.tiltDeg.mean;
     if (r.leftCm.n > 0)
         rec.left.distanceCm = r.leftCm.mean;
     if (r.rightCm.n > 0)

@@ -72,6 +72,11 @@ ALTER TABLE readings ADD COLUMN left_distance_cm REAL;
 ALTER TABLE readings ADD COLUMN right_distance_cm REAL;
 ALTER TABLE readings ADD COLUMN dropped TEXT NOT NULL DEFAULT '';
 )sql",
+    // The disc's tilt (ranging/disc_pose.h), degrees from facing the rig: NULL before, and for a
+    // reading whose model does not see it.
+    R"sql(
+ALTER TABLE readings ADD COLUMN tilt_deg REAL;
+)sql",
 };
 
 // Followed by the published column (or NULL before schema version 2) and kSelectFrom.
@@ -82,6 +87,9 @@ constexpr const char* kSelectEntry =
 // Followed by kSelectFrom: the columns of schema version 3, or NULLs before.
 constexpr const char* kSelectConsistency = ", r.left_distance_cm, r.right_distance_cm, r.dropped";
 constexpr const char* kNoConsistency = ", NULL, NULL, ''";
+// Followed by kSelectFrom: the column of schema version 4, or NULL before.
+constexpr const char* kSelectTilt = ", r.tilt_deg";
+constexpr const char* kNoTilt = ", NULL";
 constexpr const char* kSelectFrom = " FROM readings r JOIN configs c ON c.id = r.config_id ";
 
 const char* codeName(int code) {
@@ -175,6 +183,7 @@ HistoryEntry entryOfRow(sqlite3_stmt* s) {
     if (sqlite3_column_type(s, 20) != SQLITE_NULL)
         e.publishedUnixMs = sqlite3_column_int64(s, 20);
     r.dropped = columnText(s, 23);
+    r.tiltDeg = columnReal(s, 24);
     return e;
 }
 
@@ -381,8 +390,8 @@ tl::expected<std::int64_t, HistoryError> History::insert(const HistoryRecord& r)
                            " stddev_cm, stderr_cm, pairs, measured, left_area, left_cx,"
                            " left_cy, right_area, right_cx, right_cy, model, latency_ms,"
                            " skew_ms, config_id, left_distance_cm, right_distance_cm,"
-                           " dropped) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11,"
-                           " ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21)"},
+                           " dropped, tilt_deg) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9,"
+                           " ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22)"},
              }) {
             auto prepared = prepare(sql);
             if (!prepared)
@@ -429,6 +438,7 @@ tl::expected<std::int64_t, HistoryError> History::insert(const HistoryRecord& r)
     bindReal(s, 19, r.left.distanceCm);
     bindReal(s, 20, r.right.distanceCm);
     bindText(s, 21, r.dropped);
+    bindReal(s, 22, r.tiltDeg);
     if (const int rc = sqlite3_step(s); rc != SQLITE_DONE)
         return tl::unexpected(error(rc, "cannot store the reading"));
     return sqlite3_last_insert_rowid(db_.get());
@@ -467,7 +477,8 @@ std::string History::selectEntry() const {
     // A version 1 history (read-only, not migrated) has no outbox column: nothing was sent.
     // Nor the consistency columns before version 3.
     return std::string(kSelectEntry) + (schemaVersion_ >= 2 ? "r.published_unix_ms" : "NULL") +
-           (schemaVersion_ >= 3 ? kSelectConsistency : kNoConsistency) + kSelectFrom;
+           (schemaVersion_ >= 3 ? kSelectConsistency : kNoConsistency) +
+           (schemaVersion_ >= 4 ? kSelectTilt : kNoTilt) + kSelectFrom;
 }
 
 tl::expected<std::vector<HistoryEntry>, HistoryError>

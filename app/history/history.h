@@ -22,8 +22,9 @@ inline constexpr const char* kDefaultPath = "/var/lib/rangefinder/history.db";
 std::filesystem::path defaultPath();
 
 // The schema version this build writes (PRAGMA user_version).
-// Version 2 added the outbox marking (readings.published_unix_ms).
-inline constexpr int kSchemaVersion = 3;
+// Version 2 added the outbox marking (readings.published_unix_ms), 3 the consistency columns,
+// 4 the disc's tilt (readings.tilt_deg).
+inline constexpr int kSchemaVersion = 4;
 // The oldest version openReadOnly still reads (its readings show as not sent).
 inline constexpr int kOldestReadableVersion = 1;
 

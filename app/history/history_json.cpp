@@ -38,6 +38,7 @@ nlohmann::ordered_json entryJson(const HistoryEntry& e) {
     j["right"] = sideJson(r.right);
     j["model"] = r.model;
     j["dropped"] = r.dropped;
+    j["tilt_deg"] = optionalJson(r.tiltDeg);
     j["latency_ms"] = optionalJson(r.latencyMs);
     j["skew_ms"] = optionalJson(r.skewMs);
     j["config_sha256"] = e.configSha256;

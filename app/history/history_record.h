@@ -29,6 +29,7 @@ struct HistoryRecord {
     SideRecord left, right;
     std::string model;               // the model or method name, e.g. "area_cubic"
     std::string dropped;             // methods the agreeing majority left out, joined by '+'
+    std::optional<double> tiltDeg;   // the disc's tilt, mean over the pairs, when the model sees it
     std::optional<double> latencyMs; // press -> result
     std::optional<double> skewMs;    // time between the two frames of a pair
     std::string config;              // the config text that produced it (stored once per text)

@@ -91,6 +91,37 @@ tl::expected<PinholeFit, std::string> fitPinhole(std::span<const double> distanc
     return fit;
 }
 
+namespace {
+
+// The edge pinhole fits of both cameras, when every sample has both edges.
+std::optional<std::string> fitEdges(std::span<const AreaSample> samples,
+                                    const std::vector<double>& d, AreaCalibration& cal) {
+    std::vector<double> areas[2];
+    for (const AreaSample& s : samples) {
+        if (!(s.leftEdgeArea > 0) || !(s.rightEdgeArea > 0))
+            return std::nullopt; // no edges (subpixel_edge off): the blob areas only
+        areas[0].push_back(s.leftEdgeArea);
+        areas[1].push_back(s.rightEdgeArea);
+    }
+    std::optional<FittedPinhole>* out[2] = {&cal.edgeLeft, &cal.edgeRight};
+    const char* names[2] = {"edge_left", "edge_right"};
+    for (int i = 0; i < 2; ++i) {
+        auto fit = fitPinhole(d, areas[i]);
+        if (!fit)
+            return std::string(names[i]) + ": " + fit.error();
+        std::vector<std::optional<double>> predicted;
+        for (const double a : areas[i])
+            predicted.push_back(fit->distanceFor(a));
+        const auto res = residualsOf(d, predicted);
+        if (!res)
+            return std::string(names[i]) + ": the fit has no distance for some calibration pair";
+        *out[i] = FittedPinhole{*fit, *res};
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
 tl::expected<AreaCalibration, std::string> calibrateAreas(std::span<const AreaSample> samples,
                                                           cv::Size imageSize) {
     std::vector<double> d, left, right, centre;
@@ -147,6 +178,8 @@ tl::expected<AreaCalibration, std::string> calibrateAreas(std::span<const AreaSa
         out.residuals = *res;
         return std::nullopt;
     };
+    if (auto error = fitEdges(samples, d, cal))
+        return tl::unexpected(*error);
     for (auto error : {pinhole(left, AreaSource::Left, cal.pinholeLeft),
                        pinhole(right, AreaSource::Right, cal.pinholeRight),
                        cubic(centre, AreaSource::Centre, cal.cubicCentre),

@@ -18,10 +18,12 @@
 
 namespace rangefinder::ranging {
 
-// One calibration pair: both blob areas at a known distance.
+// One calibration pair: both blob areas at a known distance, and the areas of the ellipses
+// fitted to both sub-pixel edges (edgeArea; 0 without an edge).
 struct AreaSample {
     double distanceCm = 0;
     double leftArea = 0, rightArea = 0;
+    double leftEdgeArea = 0, rightEdgeArea = 0;
 };
 
 // How far a fit's distances are from the known ones over its own samples (thesis eq. 3.3).
@@ -64,6 +66,9 @@ struct AreaCalibration {
     std::size_t distances = 0;
     FittedPinhole pinholeLeft, pinholeRight;
     FittedCubic cubicCentre, cubicLeft, cubicRight;
+    // The pinhole model of the edge's ellipse area, per camera, when every pair had an edge:
+    // what a tilted disc is ranged from (AreaPinholeModel, docs/method.md 6b).
+    std::optional<FittedPinhole> edgeLeft, edgeRight;
 };
 
 // Fits every model to the samples; an error saying what is missing when there are too few

@@ -12,23 +12,47 @@ double PinholeFit::areaAt(double distanceCm) const {
     return r > 0 ? std::numbers::pi * r * r : 0.0;
 }
 
-std::optional<double> PinholeFit::distanceFor(double area) const {
+std::optional<double> PinholeFit::distanceFor(double area, double radiusScale) const {
     if (!std::isfinite(area) || area <= 0 || !(focalPxCm > 0))
         return std::nullopt;
-    const double r = std::sqrt(area / std::numbers::pi) + edgeLossPx;
+    const double r = radiusScale * (std::sqrt(area / std::numbers::pi) + edgeLossPx);
     if (!(r > 0))
         return std::nullopt;
     return focalPxCm / r;
 }
 
 AreaPinholeModel::AreaPinholeModel(PinholeFit fit, DistanceRange span, std::string_view name,
-                                   AreaSource source, double relativeUncertainty)
+                                   AreaSource source, double relativeUncertainty,
+                                   std::optional<TiltCorrection> tilt)
     : fit_(fit), span_(span), name_(name), source_(source),
-      relativeUncertainty_(relativeUncertainty) {}
+      relativeUncertainty_(relativeUncertainty), tilt_(std::move(tilt)) {}
+
+std::optional<TiltView> AreaPinholeModel::tiltView(const vision::Blob& left,
+                                                   const vision::Blob& right) const {
+    if (!tilt_ || source_ == AreaSource::Centre)
+        return std::nullopt;
+    const PairTilt t = pairTilt(left, right, tilt_->rig);
+    return source_ == AreaSource::Left ? t.left : t.right;
+}
 
 Estimate AreaPinholeModel::estimate(const vision::Blob& left, const vision::Blob& right) const {
-    Estimate e = Estimate::single(name_, fit_.distanceFor(areaOf(source_, left, right)),
-                                  relativeUncertainty_, span_, tiltTerm(source_, left, right));
+    const std::optional<TiltView> view = tiltView(left, right);
+    if (!view)
+        return withCameraDistance(
+            Estimate::single(name_, fit_.distanceFor(areaOf(source_, left, right)),
+                             relativeUncertainty_, span_, tiltTerm(source_, left, right)));
+    const vision::Blob& blob = source_ == AreaSource::Left ? left : right;
+    const std::optional<double> edge = tilt_->edgeFit ? edgeArea(blob) : std::nullopt;
+    Estimate e =
+        edge ? Estimate::single(name_, tilt_->edgeFit->distanceFor(*edge, view->radiusScale),
+                                tilt_->edgeRelativeUncertainty, span_, kTiltResidual)
+             : Estimate::single(name_, fit_.distanceFor(blob.area, view->radiusScale),
+                                relativeUncertainty_, span_, kTiltResidual);
+    e.tiltDeg = view->tiltDeg;
+    return withCameraDistance(std::move(e));
+}
+
+Estimate AreaPinholeModel::withCameraDistance(Estimate e) const {
     if (source_ == AreaSource::Left)
         e.leftCm = e.distanceCm;
     else if (source_ == AreaSource::Right)

@@ -5,7 +5,9 @@
 #include <string>
 
 #include "app/ranging/area_source.h"
+#include "app/ranging/disc_pose.h"
 #include "app/ranging/model.h"
+#include "app/ranging/stereo_calibration.h"
 
 namespace rangefinder::ranging {
 
@@ -18,26 +20,53 @@ struct PinholeFit {
     double edgeLossPx = 0; // e
 
     double areaAt(double distanceCm) const;
-    std::optional<double> distanceFor(double area) const; // nullopt unless area > 0 and F > 0
+    // nullopt unless area > 0 and F > 0. `radiusScale` turns the blob's radius sqrt(area / pi) + e
+    // into the one of the disc facing the rig (TiltView::radiusScale; 1 for a disc facing it).
+    std::optional<double> distanceFor(double area, double radiusScale = 1) const;
 };
 
+// The area methods' model term with the disc's tilt corrected (what is left of it over the
+// tilt dataset, tests/data/tilt), as a fraction of the distance.
+inline constexpr double kTiltResidual = 0.002;
+
+// What an area model needs to see the disc's tilt: the rig's calibration (the cameras'
+// intrinsics) and, when the profile has it, the camera's pinhole fit of its edge's ellipse area.
+struct TiltCorrection {
+    StereoCalibration rig;
+    std::optional<PinholeFit> edgeFit;
+    double edgeRelativeUncertainty = 0;
+};
+
+// With a TiltCorrection, the camera's radius is turned into the disc's face-on radius by the
+// disc's pose from its edge (disc_pose.h): the edge ellipse's radius through the edge fit
+// (threshold and erosion take more off a dimmer, turned disc than off one facing the light), or
+// the blob's without one. So a tilted disc reads its own distance and says its tilt
+// (Estimate::tiltDeg), and its model term is kTiltResidual. Without one, or without an edge, the
+// tilt is not seen: the model term (tiltTerm) says so to the fusion.
 class AreaPinholeModel final : public DistanceModel {
 public:
     AreaPinholeModel(PinholeFit fit, DistanceRange span, std::string_view name, AreaSource source,
-                     double relativeUncertainty);
+                     double relativeUncertainty, std::optional<TiltCorrection> tilt = std::nullopt);
 
     std::string_view name() const override { return name_; }
     DistanceRange span() const override { return span_; }
     Estimate estimate(const vision::Blob& left, const vision::Blob& right) const override;
+    // The tilt correction needs each pair's edge: there is no "mean pair" to ask.
+    bool usesAreasOnly() const override { return !tilt_; }
 
     const PinholeFit& fit() const { return fit_; }
 
 private:
+    // This camera's view of the disc's tilt, with a rig and an edge.
+    std::optional<TiltView> tiltView(const vision::Blob& left, const vision::Blob& right) const;
+    Estimate withCameraDistance(Estimate e) const; // leftCm or rightCm: this camera's distance
+
     PinholeFit fit_;
     DistanceRange span_;
     std::string name_;
     AreaSource source_;
     double relativeUncertainty_;
+    std::optional<TiltCorrection> tilt_;
 };
 
 } // namespace rangefinder::ranging

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "app/ranging/area_cubic_model.h"
 #include "app/ranging/area_pinhole_model.h"
@@ -37,11 +38,25 @@ void combineByVariance(const std::vector<const MethodEstimate*>& used, Estimate&
     e.uncertaintyCm = std::max(1.0, birge) / std::sqrt(sumW);
 }
 
+// A pinhole part's tilt correction: with a stereo calibration, and its edge fit when there is one.
+std::optional<TiltCorrection> tiltCorrection(const std::optional<StereoCalibration>& stereo,
+                                             const std::optional<FittedPinhole>& edge) {
+    if (!stereo)
+        return std::nullopt;
+    TiltCorrection t{*stereo, std::nullopt, 0};
+    if (edge) {
+        t.edgeFit = edge->fit;
+        t.edgeRelativeUncertainty = floorUncertainty(edge->residuals);
+    }
+    return t;
+}
+
 } // namespace
 
 FusedModel::FusedModel(std::vector<FusionPart> parts, std::string name,
-                       std::optional<cv::Size> imageSize, ConsistencyRule rule)
-    : parts_(std::move(parts)), name_(std::move(name)), imageSize_(imageSize), rule_(rule) {}
+                       std::optional<cv::Size> imageSize, ConsistencyRule rule, double maxTiltDeg)
+    : parts_(std::move(parts)), name_(std::move(name)), imageSize_(imageSize), rule_(rule),
+      maxTiltDeg_(maxTiltDeg) {}
 
 DistanceRange FusedModel::span() const {
     DistanceRange s{0, 0};
@@ -80,7 +95,8 @@ std::optional<std::string> FusedModel::frameSizeError(cv::Size size) const {
 Estimate FusedModel::estimate(const vision::Blob& left, const vision::Blob& right) const {
     Estimate e;
     bool partsConsistent = true;
-    std::vector<int> groups; // of each method: the area parts are one, each other part its own
+    std::vector<double> tilts; // each part's view of the disc's tilt
+    std::vector<int> groups;   // of each method: the area parts are one, each other part its own
     for (std::size_t i = 0; i < parts_.size(); ++i) {
         const FusionPart& p = parts_[i];
         if (p.discOnly && !(left.round && right.round))
@@ -89,11 +105,17 @@ Estimate FusedModel::estimate(const vision::Blob& left, const vision::Blob& righ
         partsConsistent = partsConsistent && part.consistent;
         e.leftCm = e.leftCm ? e.leftCm : part.leftCm;
         e.rightCm = e.rightCm ? e.rightCm : part.rightCm;
+        if (part.tiltDeg)
+            tilts.push_back(*part.tiltDeg);
         for (const MethodEstimate& m : part.methods)
             if (std::isfinite(m.uncertaintyCm) && m.uncertaintyCm > 0) {
                 e.methods.push_back(m);
                 groups.push_back(p.discOnly ? -1 : static_cast<int>(i));
             }
+    }
+    if (!tilts.empty()) {
+        e.tiltDeg = std::accumulate(tilts.begin(), tilts.end(), 0.0) / double(tilts.size());
+        e.tooTilted = *e.tiltDeg > maxTiltDeg_;
     }
     if (e.methods.empty())
         return e;
@@ -122,7 +144,7 @@ Estimate FusedModel::estimate(const vision::Blob& left, const vision::Blob& righ
 tl::expected<std::unique_ptr<DistanceModel>, std::string>
 makeCalibratedModel(const std::optional<AreaCalibration>& area,
                     const std::optional<StereoCalibration>& stereo, AreaFit fit, Methods methods,
-                    ConsistencyRule rule) {
+                    ConsistencyRule rule, double maxTiltDeg) {
     std::vector<FusionPart> parts;
     std::optional<cv::Size> imageSize;
     if (methods != Methods::Stereo) {
@@ -137,11 +159,14 @@ makeCalibratedModel(const std::optional<AreaCalibration>& area,
             };
             switch (fit) {
             case AreaFit::Pinhole:
-                for (const auto& [f, source, name] :
-                     {std::tuple{&area->pinholeLeft, AreaSource::Left, "pinhole_left"},
-                      std::tuple{&area->pinholeRight, AreaSource::Right, "pinhole_right"}})
+                for (const auto& [f, edge, source, name] :
+                     {std::tuple{&area->pinholeLeft, &area->edgeLeft, AreaSource::Left,
+                                 "pinhole_left"},
+                      std::tuple{&area->pinholeRight, &area->edgeRight, AreaSource::Right,
+                                 "pinhole_right"}})
                     add(std::make_unique<AreaPinholeModel>(f->fit, area->span, name, source,
-                                                           floorUncertainty(f->residuals)));
+                                                           floorUncertainty(f->residuals),
+                                                           tiltCorrection(stereo, *edge)));
                 break;
             case AreaFit::Cubic:
                 for (const auto& [f, source, name] :
@@ -168,7 +193,7 @@ makeCalibratedModel(const std::optional<AreaCalibration>& area,
     if (parts.empty())
         return tl::unexpected(
             std::string("the profile has neither area fits nor a stereo calibration"));
-    return std::make_unique<FusedModel>(std::move(parts), "fused", imageSize, rule);
+    return std::make_unique<FusedModel>(std::move(parts), "fused", imageSize, rule, maxTiltDeg);
 }
 
 } // namespace rangefinder::ranging

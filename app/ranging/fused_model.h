@@ -12,6 +12,7 @@
 
 #include "app/ranging/area_fit.h"
 #include "app/ranging/consistency.h"
+#include "app/ranging/disc_pose.h"
 #include "app/ranging/model.h"
 #include "app/ranging/stereo_calibration.h"
 
@@ -29,12 +30,13 @@ struct FusionPart {
 // none) the estimate is not consistent (and combines them all). Of the methods kept, those
 // inside their spans (all of them when none is) are combined with weights 1 / sigma^2. When they
 // still scatter by more than their sigmas say (reduced chi-square above 1), the combined sigma is
-// widened by its square root (Birge's ratio), so the uncertainty stays honest.
+// widened by its square root (Birge's ratio), so the uncertainty stays honest. The disc's tilt is
+// the mean of the parts' (Estimate::tiltDeg); above `maxTiltDeg` the estimate is tooTilted.
 class FusedModel final : public DistanceModel {
 public:
     explicit FusedModel(std::vector<FusionPart> parts, std::string name = "fused",
-                        std::optional<cv::Size> imageSize = std::nullopt,
-                        ConsistencyRule rule = {});
+                        std::optional<cv::Size> imageSize = std::nullopt, ConsistencyRule rule = {},
+                        double maxTiltDeg = kDefaultMaxTiltDeg);
 
     std::string_view name() const override { return name_; }
     DistanceRange span() const override; // the nearest to the farthest any part covers
@@ -48,6 +50,7 @@ private:
     std::string name_;
     std::optional<cv::Size> imageSize_;
     ConsistencyRule rule_;
+    double maxTiltDeg_;
 };
 
 enum class AreaFit {
@@ -61,10 +64,13 @@ enum class Methods { All, Area, Stereo };
 // The model a profile describes: the chosen area fit (each camera turned into a distance
 // before they are combined, unless CentreCubic) and the stereo triangulation, fused. An error
 // when `methods` asks for a part the profile does not have. `rule` tests the methods (and a
-// centre cubic's two cameras) against each other.
+// centre cubic's two cameras) against each other. With a stereo calibration the pinhole fits
+// correct the disc's tilt (AreaPinholeModel), and a disc turned more than `maxTiltDeg` is
+// tooTilted.
 tl::expected<std::unique_ptr<DistanceModel>, std::string>
 makeCalibratedModel(const std::optional<AreaCalibration>& area,
                     const std::optional<StereoCalibration>& stereo, AreaFit fit = AreaFit::Pinhole,
-                    Methods methods = Methods::All, ConsistencyRule rule = {});
+                    Methods methods = Methods::All, ConsistencyRule rule = {},
+                    double maxTiltDeg = kDefaultMaxTiltDeg);
 
 } // namespace rangefinder::ranging

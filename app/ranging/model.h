@@ -53,6 +53,10 @@ struct Estimate {
     // allow and no majority of them agrees (consistency.h): the status is then inconsistent.
     bool consistent = true;
     std::vector<std::string> dropped; // methods left out because the majority disagreed
+    // The disc's tilt (degrees, between its normal and the rig's depth axis) when the model
+    // sees it (an area method with the cameras' intrinsics: disc_pose.h).
+    std::optional<double> tiltDeg;
+    bool tooTilted = false; // tiltDeg is beyond what the model trusts (`[ranging] max_tilt_deg`)
 
     // The answer of a model of one method: `distanceCm` with `relativeUncertainty` of it, and
     // `relativeModelTerm` of it as the method's model term, with kExtrapolationTerm of the

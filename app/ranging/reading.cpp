@@ -68,7 +68,11 @@ PairReading measurePair(const vision::Detection& left, const vision::Detection& 
     r.uncertaintyCm = e.uncertaintyCm;
     r.method = std::move(e.method);
     r.dropped = std::move(e.dropped);
-    r.status = !e.consistent ? Status::Inconsistent : e.inSpan ? Status::Ok : Status::OutOfRange;
+    r.tiltDeg = e.tiltDeg;
+    r.status = !e.consistent ? Status::Inconsistent
+               : e.tooTilted ? Status::TooTilted
+               : e.inSpan    ? Status::Ok
+                             : Status::OutOfRange;
     r.size = pairSize(*left.blob, *right.blob, model, *r.distanceCm);
     return r;
 }
@@ -77,7 +81,7 @@ Reading combine(std::span<const PairReading> pairs, const DistanceModel& model,
                 std::optional<std::size_t> minMeasured) {
     Reading reading;
     reading.pairs = pairs.size();
-    std::vector<double> distances, leftAreas, rightAreas, widths, heights, lefts, rights;
+    std::vector<double> distances, leftAreas, rightAreas, widths, heights, lefts, rights, tilts;
     double sumVariance = 0;
     std::map<Status, std::size_t> failures;
     for (const PairReading& p : pairs) {
@@ -85,7 +89,9 @@ Reading combine(std::span<const PairReading> pairs, const DistanceModel& model,
             lefts.push_back(*p.leftCm);
         if (p.rightCm)
             rights.push_back(*p.rightCm);
-        if (p.distanceCm && p.status != Status::Inconsistent) {
+        if (p.tiltDeg)
+            tilts.push_back(*p.tiltDeg);
+        if (p.distanceCm && !withheld(p.status)) {
             for (const std::string& d : p.dropped)
                 addMethods(reading.dropped, d);
             distances.push_back(*p.distanceCm);
@@ -107,6 +113,7 @@ Reading combine(std::span<const PairReading> pairs, const DistanceModel& model,
     reading.measured = distances.size();
     reading.leftCm = summarize(lefts);
     reading.rightCm = summarize(rights);
+    reading.tiltDeg = summarize(tilts);
     const std::size_t needed =
         minMeasured.value_or(std::max<std::size_t>(1, (pairs.size() + 1) / 2));
     if (reading.measured > 0 && reading.measured >= needed) {

@@ -28,11 +28,15 @@ struct PairReading {
     // The target's size, when the model knows the cameras' intrinsics (stereo calibration):
     // the mean of what the two cameras see.
     std::optional<ObjectSize> size;
+    // The disc's tilt (degrees from facing the rig), when the model sees it (disc_pose.h); above
+    // `[ranging] max_tilt_deg` the pair is too_tilted (its distance kept).
+    std::optional<double> tiltDeg;
 };
 
 // Both sides measured -> the model's distance: inconsistent when its methods (or the two
-// cameras) disagree beyond their uncertainties, else ok or out_of_range by whether its methods
-// were inside their spans; otherwise the more informative of the two sides' failures.
+// cameras) disagree beyond their uncertainties, too_tilted when the disc is turned beyond what
+// the model trusts, else ok or out_of_range by whether its methods were inside their spans;
+// otherwise the more informative of the two sides' failures.
 PairReading measurePair(const vision::Detection& left, const vision::Detection& right,
                         const DistanceModel& model);
 
@@ -45,6 +49,7 @@ struct Reading {
     // Each camera's own distance over every pair that had one, inconsistent ones included:
     // what an inconsistent reading shows instead of a distance.
     Summary leftCm, rightCm;
+    Summary tiltDeg;     // over every pair that had a tilt, too_tilted ones included
     std::string dropped; // every method a measured pair left out, joined by '+'
 
     std::optional<double> distanceCm; // distance.mean when measured > 0
@@ -58,9 +63,9 @@ struct Reading {
 };
 
 // Combines repeated pairs of one aim. The reading is measured when at least `minMeasured`
-// pairs (default: half, at least one) gave a distance that is not inconsistent; its status is
-// then ok or out_of_range by the mean. Otherwise it is the commonest failure among the pairs
-// (inconsistent among them).
+// pairs (default: half, at least one) gave a distance that is not withheld (inconsistent,
+// too_tilted); its status is then ok or out_of_range by the mean. Otherwise it is the commonest
+// failure among the pairs (inconsistent and too_tilted among them).
 Reading combine(std::span<const PairReading> pairs, const DistanceModel& model,
                 std::optional<std::size_t> minMeasured = std::nullopt);
 

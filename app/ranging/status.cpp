@@ -8,13 +8,14 @@
 namespace rangefinder::ranging {
 namespace {
 
-constexpr std::array<std::pair<Status, std::string_view>, 8> kWords{{
+constexpr std::array<std::pair<Status, std::string_view>, 9> kWords{{
     {Status::Ok, "ok"},
     {Status::NoTarget, "no_target"},
     {Status::TargetCutOff, "target_cut_off"},
     {Status::NotRound, "not_round"},
     {Status::OutOfRange, "out_of_range"},
     {Status::Inconsistent, "inconsistent"},
+    {Status::TooTilted, "too_tilted"},
     {Status::CameraMissing, "camera_missing"},
     {Status::BadInput, "bad_input"},
 }};
@@ -22,14 +23,16 @@ constexpr std::array<std::pair<Status, std::string_view>, 8> kWords{{
 int rank(Status s) {
     switch (s) {
     case Status::BadInput:
-        return 7;
+        return 8;
     case Status::CameraMissing:
-        return 6;
+        return 7;
     case Status::TargetCutOff:
-        return 5;
+        return 6;
     case Status::NotRound:
-        return 4;
+        return 5;
     case Status::NoTarget:
+        return 4;
+    case Status::TooTilted:
         return 3;
     case Status::Inconsistent:
         return 2;

@@ -45,6 +45,16 @@ CameraFit calibrateOne(const std::vector<std::vector<cv::Point3f>>& board,
 
 } // namespace
 
+cv::Vec3d StereoCalibration::depthAxis() const {
+    // The right camera's centre and optical axis in the left camera's frame.
+    const cv::Vec3d baseline = -(rotation.t() * translationMm);
+    const cv::Vec3d rightAxis = rotation.t() * cv::Vec3d(0, 0, 1);
+    const cv::Vec3d e1 = baseline / cv::norm(baseline);
+    cv::Vec3d axis = cv::Vec3d(0, 0, 1) + rightAxis;
+    axis -= axis.dot(e1) * e1;
+    return axis / cv::norm(axis);
+}
+
 std::vector<cv::Point2d> CameraIntrinsics::normalize(std::span<const cv::Point2f> pixels) const {
     std::vector<cv::Point2d> out;
     if (pixels.empty())

@@ -48,6 +48,9 @@ struct StereoCalibration {
     DistanceRange span;     // where the triangulation is trusted (see calibrateStereo)
 
     double baselineMm() const { return cv::norm(translationMm); }
+    // The rig's depth axis in the left camera's frame: both cameras' optical axes averaged and
+    // made square to the baseline (for parallel cameras, the Z of either).
+    cv::Vec3d depthAxis() const;
 };
 
 // One stereo pair's chessboard corners, both in OpenCV's order.

@@ -7,6 +7,7 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include "app/ranging/disc_pose.h"
 #include "app/ranging/outline.h"
 
 namespace rangefinder::ranging {
@@ -51,16 +52,8 @@ std::optional<CentreView> centreView(const vision::Blob& blob, const CameraIntri
     return view;
 }
 
-StereoModel::StereoModel(StereoCalibration calibration) : calibration_(std::move(calibration)) {
-    const cv::Matx33d& r = calibration_.rotation;
-    // The right camera's centre and optical axis in the left camera's frame.
-    const cv::Vec3d baseline = -(r.t() * calibration_.translationMm);
-    const cv::Vec3d rightAxis = r.t() * cv::Vec3d(0, 0, 1);
-    const cv::Vec3d e1 = baseline / cv::norm(baseline);
-    cv::Vec3d axis = cv::Vec3d(0, 0, 1) + rightAxis;
-    axis -= axis.dot(e1) * e1;
-    depthAxis_ = axis / cv::norm(axis);
-}
+StereoModel::StereoModel(StereoCalibration calibration)
+    : calibration_(std::move(calibration)), depthAxis_(calibration_.depthAxis()) {}
 
 std::optional<std::string> StereoModel::frameSizeError(cv::Size size) const {
     if (size == calibration_.imageSize)
@@ -72,8 +65,14 @@ std::optional<std::string> StereoModel::frameSizeError(cv::Size size) const {
 
 Estimate StereoModel::estimate(const vision::Blob& left, const vision::Blob& right) const {
     Estimate e;
-    const auto l = centreView(left, calibration_.left, depthAxis_);
-    const auto r = centreView(right, calibration_.right, calibration_.rotation * depthAxis_);
+    // The disc's plane: its normal from the cameras' edges (disc_pose.h), else facing the rig.
+    const PairTilt tilt =
+        left.round && right.round ? pairTilt(left, right, calibration_) : PairTilt{};
+    const cv::Vec3d normal = tilt.left    ? tilt.left->normal
+                             : tilt.right ? tilt.right->normal
+                                          : depthAxis_;
+    const auto l = centreView(left, calibration_.left, normal);
+    const auto r = centreView(right, calibration_.right, calibration_.rotation * normal);
     if (!l || !r)
         return e;
     const cv::Matx34d p1 = cv::Matx34d::eye();

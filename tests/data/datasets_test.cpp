@@ -15,7 +15,7 @@ namespace {
 const std::vector<std::string> kDatasets{"sample",       "exp1",       "exp2",        "exp3",
                                          "exp4",         "exp5",       "negatives",   "calib",
                                          "calib_mixed",  "chess_c270", "chess_mixed", "stereo_c270",
-                                         "stereo_mixed", "board"};
+                                         "stereo_mixed", "board",      "tilt"};
 
 std::string slurp(const std::filesystem::path& p) {
     std::ifstream in(p);
@@ -67,7 +67,7 @@ TEST(TheRecordedDatasets, FitInThirtyMegabytes) {
 
 TEST(TheCalibrationSets, ShareNoDistanceWithTheScoredSets) {
     std::set<double> scored;
-    for (const char* name : {"exp1", "exp2", "exp3", "exp4", "exp5"})
+    for (const char* name : {"exp1", "exp2", "exp3", "exp4", "exp5", "tilt"})
         scored.merge(distancesOf(name));
     for (const char* name : {"calib", "calib_mixed"}) {
         const std::set<double> calib = distancesOf(name);

@@ -3,7 +3,7 @@
 # Regenerates the recorded-frame datasets in tests/data/ with the stereo scene renderer.
 # Usage: tests/tools/make_datasets.sh [NAME...]   (default: all of them; BUILD_DIR=build)
 # Names: sample exp1 exp2 exp3 exp4 exp5 negatives calib calib_mixed chess (chess_c270 and
-# chess_mixed) stereo (stereo_c270 and stereo_mixed) board. Same script, same bytes.
+# chess_mixed) stereo (stereo_c270 and stereo_mixed) board tilt. Same script, same bytes.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${BUILD_DIR:-build}
@@ -395,6 +395,53 @@ instead of the thesis' three, which take the 9 px tall board at 6 m away entirel
 EOF
 }
 
+# The tilt set (issue 16): the disc turned about the vertical (yaw) and the horizontal (pitch)
+# axis by 0-45 degrees, before the identical rig of calib and chess_c270, at 25-50 cm.
+tilt_distances="25.0 30.0 40.0 50.0"
+tilt_angles="0,0 15,0 30,0 45,0 0,15 0,30 0,45"
+
+make_tilt() {
+    local name=tilt seed=9600 z t stem
+    begin "$name" "left,right,actual_cm,seed,tilt_deg"
+    for z in $tilt_distances; do
+        for t in $tilt_angles; do
+            stem="${z}cm_yaw${t%,*}_pitch${t#*,}"
+            # shellcheck disable=SC2086
+            "$render" --left "$data/$name/${stem}_left.jpg" --right "$data/$name/${stem}_right.jpg" \
+                --target-cm "$z" --target-tilt-deg "$t" --seed "$seed" $jitter
+            echo "${stem}_left.jpg,${stem}_right.jpg,$z,$seed,${t/,//}" >>"$data/$name/manifest.csv"
+            seed=$((seed + 1))
+        done
+    done
+    local first l r s
+    first=$(sed -n 2p "$data/$name/manifest.csv")
+    IFS=, read -r l r z s _ <<<"$first"
+    cat >"$data/$name/README.md" <<EOF
+# tilt: the disc turned up to 45 degrees about either image axis (issue 16)
+
+Two C270-like cameras 80 mm apart (the rig of calib and chess_c270), the 82 mm disc on the rig's
+centre line at 25, 30, 40 and 50 cm, turned about the vertical axis (yaw) by 0, 15, 30 and 45
+degrees and about the horizontal axis (pitch) by 15, 30 and 45 degrees, one capture each with the
+jitter of the other sets. \`tilt_deg\` in manifest.csv is YAW/PITCH. Calibrated only on calib and
+chess_c270; \`tests/data/tilt_test.cpp\` holds the gates.
+
+Made by \`tests/tools/make_datasets.sh tilt\` with the stereo scene renderer
+(\`tests/tools/render_stereo/\`, built as \`build/tests/tools/render_stereo/render_stereo_scene\`).
+Each row of \`manifest.csv\` is one run, with ACTUAL_CM, SEED and YAW/PITCH from the row:
+
+    render_stereo_scene --left LEFT --right RIGHT --target-cm ACTUAL_CM --target-tilt-deg YAW,PITCH \\
+        --seed SEED $jitter
+
+The first row, exactly:
+
+    render_stereo_scene --left $l --right $r --target-cm $z --target-tilt-deg 0,0 --seed $s $jitter
+
+Measure it (the profile: \`rangefinder calibrate --dataset tests/data/calib --out c270.toml\`,
+then \`rangefinder calibrate-stereo --dataset tests/data/chess_c270 --board 9x6 --square-mm 25
+--out c270.toml\`): \`rangefinder measure --dataset tests/data/tilt --profile c270.toml --json\`.
+EOF
+}
+
 make_negatives() {
     # One pair per case; `expect` is the status word the pipeline must answer with.
     local name=negatives seed=8000
@@ -441,10 +488,10 @@ make_negatives() {
 }
 
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(sample exp1 exp2 exp3 exp4 exp5 negatives calib chess stereo board)
+[ ${#names[@]} -gt 0 ] || names=(sample exp1 exp2 exp3 exp4 exp5 negatives calib chess stereo board tilt)
 for n in "${names[@]}"; do
     case $n in
-    sample | exp1 | exp2 | exp3 | exp4 | exp5 | negatives | calib | chess | stereo | board) "make_$n" ;;
+    sample | exp1 | exp2 | exp3 | exp4 | exp5 | negatives | calib | chess | stereo | board | tilt) "make_$n" ;;
     calib_mixed) make_calib ;;
     chess_c270 | chess_mixed) make_chess ;;
     stereo_c270 | stereo_mixed) make_stereo ;;
