@@ -141,10 +141,12 @@ TEST(ADiscTurnedBeyondMaxTilt, IsTooTiltedWithItsDistanceKept) {
     std::size_t tilted = 0;
     for (const TiltRow& r : measureTilt(ranging::Methods::All, true, 20)) {
         const bool beyond = r.tiltDeg() > 22, within = r.tiltDeg() < 18;
-        if (beyond)
+        if (beyond) {
             EXPECT_EQ(r.pair.status, ranging::Status::TooTilted) << r.yawDeg << "/" << r.pitchDeg;
-        if (within)
+        }
+        if (within) {
             EXPECT_EQ(r.pair.status, ranging::Status::Ok) << r.yawDeg << "/" << r.pitchDeg;
+        }
         EXPECT_TRUE(r.pair.distanceCm);
         tilted += r.pair.status == ranging::Status::TooTilted ? 1 : 0;
     }

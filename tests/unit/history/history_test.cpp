@@ -553,6 +553,30 @@ TEST_F(AHistory, KeepsAnInconsistentReadingWithEachCamerasDistanceAndTheDroppedM
     EXPECT_EQ(rows[0].record.dropped, "pinhole_left");
 }
 
+TEST_F(AHistory, KeepsTheDiscsTiltAndNullWithoutOne) {
+    History h = openStore();
+    HistoryRecord r = reading(k10am);
+    r.status = "too_tilted";
+    r.tiltDeg = 63.25;
+    append(h, r);
+    append(h, reading(k10am + 1000));
+    const auto rows = h.list(std::nullopt, 10).value();
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[1].record.status, "too_tilted");
+    EXPECT_EQ(rows[1].record.tiltDeg, 63.25);
+    EXPECT_FALSE(rows[0].record.tiltDeg);
+}
+
+TEST_F(AHistory, MigratesAVersion1HistoryToNoTilt) {
+    writeVersion1History(path_);
+    History h = openStore();
+    EXPECT_EQ(RawDb(path_).integer("PRAGMA user_version"), 4);
+    const auto rows = h.list(std::nullopt, 10).value();
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_FALSE(rows[0].record.tiltDeg);
+    EXPECT_FALSE(rows[1].record.tiltDeg);
+}
+
 TEST_F(AHistory, GivesTheUnsentReadingsOldestFirstAfterAnId) {
     History h = openStore();
     for (int i = 0; i < 5; ++i)

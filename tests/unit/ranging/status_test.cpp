@@ -10,7 +10,7 @@ namespace {
 TEST(EveryStatus, RoundTripsThroughItsWord) {
     for (const Status s :
          {Status::Ok, Status::NoTarget, Status::TargetCutOff, Status::NotRound, Status::OutOfRange,
-          Status::Inconsistent, Status::CameraMissing, Status::BadInput}) {
+          Status::Inconsistent, Status::TooTilted, Status::CameraMissing, Status::BadInput}) {
         ASSERT_TRUE(statusFromString(toString(s)));
         EXPECT_EQ(*statusFromString(toString(s)), s);
     }
@@ -22,6 +22,14 @@ TEST(TheStatusWords, AreTheContracts) {
     EXPECT_EQ(toString(Status::CameraMissing), "camera_missing");
     EXPECT_EQ(toString(Status::BadInput), "bad_input");
     EXPECT_EQ(toString(Status::Inconsistent), "inconsistent");
+    EXPECT_EQ(toString(Status::TooTilted), "too_tilted");
+}
+
+TEST(WithheldPairs, AreTheMeasuredOnesAReadingDoesNotCount) {
+    EXPECT_TRUE(withheld(Status::Inconsistent));
+    EXPECT_TRUE(withheld(Status::TooTilted));
+    EXPECT_FALSE(withheld(Status::Ok));
+    EXPECT_FALSE(withheld(Status::OutOfRange));
 }
 
 TEST(OfTwoFailures, TheMoreInformativeWins) {
@@ -33,6 +41,9 @@ TEST(OfTwoFailures, TheMoreInformativeWins) {
     // only a matter of where the user stands.
     EXPECT_EQ(moreInformative(Status::OutOfRange, Status::Inconsistent), Status::Inconsistent);
     EXPECT_EQ(moreInformative(Status::Inconsistent, Status::NoTarget), Status::NoTarget);
+    // A disc turned too far is nearer a reading than one the methods disagree on.
+    EXPECT_EQ(moreInformative(Status::Inconsistent, Status::TooTilted), Status::TooTilted);
+    EXPECT_EQ(moreInformative(Status::TooTilted, Status::NoTarget), Status::NoTarget);
 }
 
 } // namespace

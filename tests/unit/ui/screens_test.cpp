@@ -130,6 +130,14 @@ TEST(TheMessages, SayWhatIsWrong) {
     EXPECT_THAT(message(k16x2, Message::RightCameraLost)[0], StartsWith("Right cam lost"));
 }
 
+TEST(TheTooTiltedScreen, ShowsTheTiltAndWhatToDo) {
+    const Lines l = tooTilted(k16x2, 63.4);
+    expectFits(l, k16x2);
+    EXPECT_EQ(l[0], "Tilted 63 deg   ");
+    EXPECT_EQ(l[1], "Face the disc   ");
+    expectFits(tooTilted(k20x4, 79.9), k20x4);
+}
+
 TEST(TheDisagreeScreen, ShowsEachCamerasDistanceOrWhatToDo) {
     const Lines both = disagree(k16x2, Units::Centimetres, 28.14, 36.44);
     expectFits(both, k16x2);
