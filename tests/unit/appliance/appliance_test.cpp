@@ -8,10 +8,13 @@
 
 #include "app/appliance/appliance.h"
 #include "app/ranging/area_cubic_model.h"
+#include "tests/unit/support/detections.h"
 #include "ui/glyphs.h"
 
 namespace rangefinder::appliance {
 namespace {
+
+using test::seen;
 
 using namespace std::chrono_literals;
 using core::Side;
@@ -54,14 +57,6 @@ struct FakeObserver : Observer {
     }
     void status(const std::string& text) override { statuses.push_back(text); }
 };
-
-vision::Detection seen(double area) {
-    vision::Detection d;
-    d.status = vision::TargetStatus::Ok;
-    d.blob = vision::Blob{};
-    d.blob->area = area;
-    return d;
-}
 
 class AnAppliance : public ::testing::Test {
 protected:

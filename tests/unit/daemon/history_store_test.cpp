@@ -6,28 +6,23 @@
 
 #include "app/daemon/history_store.h"
 #include "app/ranging/area_cubic_model.h"
+#include "tests/unit/support/detections.h"
 #include "tests/unit/support/temp_dir.h"
 
 namespace rangefinder::daemon {
 namespace {
 
-using namespace std::chrono_literals;
+using test::seen;
 
-vision::Detection seen(double area, double cx) {
-    vision::Detection d;
-    d.status = vision::TargetStatus::Ok;
-    d.blob = vision::Blob{};
-    d.blob->area = area;
-    d.blob->centroid = {cx, 240};
-    return d;
-}
+using namespace std::chrono_literals;
 
 appliance::Completed reading() {
     const ranging::AreaCubicModel model;
     appliance::Completed done;
     for (int i = 0; i < 4; ++i) {
         appliance::Sample s;
-        s.pair = ranging::measurePair(seen(13466.3 + i, 330), seen(13466.3 - i, 310), model);
+        s.pair = ranging::measurePair(seen(13466.3 + i, {330, 240}), seen(13466.3 - i, {310, 240}),
+                                      model);
         s.skew = std::chrono::milliseconds(i);
         done.samples.push_back(s);
     }

@@ -9,23 +9,18 @@
 #include "app/daemon/history_store.h"
 #include "app/daemon/service.h"
 #include "app/ranging/area_cubic_model.h"
+#include "tests/unit/support/detections.h"
 #include "tests/unit/support/temp_dir.h"
 
 namespace rangefinder::daemon {
 namespace {
 
+using test::seen;
+
 using namespace std::chrono_literals;
 using ::testing::Contains;
 using ::testing::EndsWith;
 using ::testing::StartsWith;
-
-vision::Detection seen(double area) {
-    vision::Detection d;
-    d.status = vision::TargetStatus::Ok;
-    d.blob = vision::Blob{};
-    d.blob->area = area;
-    return d;
-}
 
 // Four pairs of a disc at 32.6 cm, skews 0-3 ms, pressed at 10 s, made 50 ms and shown 120 ms
 // after the press.

@@ -9,9 +9,12 @@
 #include "app/ranging/consistency.h"
 #include "app/ranging/fused_model.h"
 #include "app/ranging/reading.h"
+#include "tests/unit/support/detections.h"
 
 namespace rangefinder::ranging {
 namespace {
+
+using test::seen;
 
 MethodEstimate at(const char* name, double cm, double sigmaCm, double modelTermCm = 0) {
     return {name, cm, sigmaCm, true, modelTermCm};
@@ -64,15 +67,6 @@ TEST(TheConsistencyRule, FollowsItsThreshold) {
     const std::vector pair{at("a", 40, 1), at("b", 46, 1)}; // 4.2 sigmas apart
     EXPECT_FALSE(ConsistencyRule{3}.check(pair).consistent);
     EXPECT_TRUE(ConsistencyRule{5}.check(pair).consistent);
-}
-
-vision::Detection seen(double area) {
-    vision::Detection d;
-    d.status = vision::TargetStatus::Ok;
-    d.blob = vision::Blob{};
-    d.blob->area = area;
-    d.blob->round = true;
-    return d;
 }
 
 // Issue 14's damaged JPEG: one camera's area 21 % off the other's.

@@ -6,23 +6,13 @@
 
 #include "app/ranging/area_cubic_model.h"
 #include "app/ranging/reading.h"
+#include "tests/unit/support/detections.h"
 
 namespace rangefinder::ranging {
 namespace {
 
-vision::Detection seen(double area) {
-    vision::Detection d;
-    d.status = vision::TargetStatus::Ok;
-    d.blob = vision::Blob{};
-    d.blob->area = area;
-    return d;
-}
-
-vision::Detection failed(vision::TargetStatus status) {
-    vision::Detection d;
-    d.status = status;
-    return d;
-}
+using test::failed;
+using test::seen;
 
 TEST(APair, SeenByBothCamerasGivesTheModelsDistance) {
     const AreaCubicModel model;
