@@ -17,7 +17,8 @@ export CCACHE_DIR=${CCACHE_DIR:-/var/cache/rangefinder-ci/ccache-host} CCACHE_BA
     CCACHE_NOHASHDIR=true CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-8G}
 export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRANGEFINDER_WERROR=ON
+# RANGEFINDER_TIDY: the lint label runs clang-tidy too (cache: check_tidy.py, CONTRIBUTING.md).
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRANGEFINDER_WERROR=ON -DRANGEFINDER_TIDY=ON
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
