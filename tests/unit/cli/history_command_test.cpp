@@ -106,9 +106,10 @@ TEST_F(HistoryCommand, ShowsWhichReadingsTheBrokerHas) {
     EXPECT_THAT(rows[1], ::testing::EndsWith("  no"));
     EXPECT_THAT(rows[2], ::testing::EndsWith("  yes"));
     const auto csv = splitLines(history({"--csv"}).out);
-    // sent_unix_ms, then the consistency columns (empty: no camera distances, none dropped).
-    EXPECT_THAT(csv[2], ::testing::EndsWith("," + std::to_string(now_) + ",,,"));
-    EXPECT_THAT(csv[1], ::testing::EndsWith(",,,,"));
+    // sent_unix_ms, then the consistency columns (empty: no camera distances, none dropped)
+    // and the tilt (empty: none seen).
+    EXPECT_THAT(csv[2], ::testing::EndsWith("," + std::to_string(now_) + ",,,,"));
+    EXPECT_THAT(csv[1], ::testing::EndsWith(",,,,,"));
 }
 
 TEST_F(HistoryCommand, WritesNullsAsJsonNullAndEmptyCsvFields) {
@@ -142,7 +143,7 @@ TEST_F(HistoryCommand, WritesCsvWithAHeader) {
     EXPECT_EQ(rows[0], "id,time,unix_ms,status,distance_cm,stddev_cm,stderr_cm,pairs,measured,"
                        "left_area,left_cx,left_cy,right_area,right_cx,right_cy,model,latency_ms,"
                        "skew_ms,config_sha256,sent_unix_ms,left_distance_cm,right_distance_cm,"
-                       "dropped");
+                       "dropped,tilt_deg");
     EXPECT_THAT(rows[1], StartsWith("2," + history::formatUtc(now_ - kMinute) + "," +
                                     std::to_string(now_ - kMinute) +
                                     ",ok,31,0.4,0.125,10,9,13466,320.5,240.25,13380.5,301,241,"
