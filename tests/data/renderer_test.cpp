@@ -180,5 +180,57 @@ TEST(TheStereoRenderer, ShowsTheRubyRedOfRal3003WhenFullyLit) {
     EXPECT_EQ(bgr.at<cv::Vec3b>(120, 160), cv::Vec3b(34, 26, 134));
 }
 
+// The paper behind the disc at the centre of the ideal camera under `scene`'s light, as sRGB.
+cv::Vec3b paperUnder(render::Scene scene) {
+    render::CameraModel camera = idealCamera();
+    camera.vignette = 0;
+    camera.readNoiseDn = camera.shotNoiseDn = 0;
+    scene.objects.clear();
+    scene.light.gradientPerM = {0, 0};
+    render::Prng noise(1);
+    const cv::Mat bgr =
+        render::expose(render::renderRadiance(scene, camera, render::Pose{}), camera, noise);
+    const cv::Vec3b p = bgr.at<cv::Vec3b>(120, 160);
+    return {p[2], p[1], p[0]};
+}
+
+TEST(TheStereoRenderer, TintsTheSceneByTheLampsColourTemperature) {
+    // The cameras are balanced for 5000 K: under it the paper keeps its colour exactly.
+    const render::Rgb balanced = render::lampColour(render::kBalancedKelvin);
+    EXPECT_NEAR(cv::norm(balanced - render::Rgb(1, 1, 1)), 0.0, 1e-12);
+    render::Scene scene = discScene({0, 0, 300}, 82);
+    EXPECT_EQ(paperUnder(scene), cv::Vec3b(236, 233, 222));
+    // A warm lamp: red above green above blue; a cold one: blue above green above red.
+    scene.light.colour = render::lampColour(2700);
+    const cv::Vec3b warm = paperUnder(scene);
+    EXPECT_GT(warm[0], warm[1] + 20);
+    EXPECT_GT(warm[1], warm[2] + 40);
+    scene.light.colour = render::lampColour(6500);
+    const cv::Vec3b cold = paperUnder(scene);
+    EXPECT_GT(cold[2], cold[1] + 5);
+    EXPECT_GT(cold[1], cold[0] + 5);
+    // The colour changes the hue, not the brightness: luminance 1.
+    for (const double k : {2700.0, 4000.0, 6500.0}) {
+        const render::Rgb c = render::lampColour(k);
+        EXPECT_NEAR(0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2], 1.0, 1e-12) << k;
+    }
+}
+
+TEST(TheStereoRenderer, ClipsTheSensorAtTwiceTheExposure) {
+    render::Scene scene = discScene({0, 0, 300}, 82);
+    scene.light.level = 2.0;
+    EXPECT_EQ(paperUnder(scene), cv::Vec3b(255, 255, 255));
+    scene.light.level = 0.4;
+    const cv::Vec3b dim = paperUnder(scene);
+    EXPECT_LT(dim[0], 170);
+    EXPECT_GT(dim[0], 150); // 236 in linear light times 0.4, encoded again
+}
+
+TEST(TheStereoRenderer, RefusesALampColourOutsideThePlanckianFit) {
+    TempDir dir;
+    EXPECT_EQ(render({"--left", dir / "l.png", "--target-cm", "35", "--light-kelvin", "1000"}), 2);
+    EXPECT_FALSE(fs::exists(dir / "l.png"));
+}
+
 } // namespace
 } // namespace rangefinder::datatest

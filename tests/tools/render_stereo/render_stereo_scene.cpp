@@ -31,6 +31,7 @@ struct Options {
     bool noTarget = false;
     std::vector<std::string> objects;
     double light = 1.0;
+    double lightKelvin = 0; // 0: the white the cameras are balanced for
     std::vector<double> lightGradient{0.12, -0.08};
     std::string paper = "paper";
     double backgroundMm = 1200;
@@ -70,6 +71,8 @@ int run(const Options& opt) {
         return fail("--target-cm Z is required (or --no-target)");
     if (opt.supersample < 4)
         return fail("--supersample must be at least 4");
+    if (opt.lightKelvin != 0 && !(opt.lightKelvin >= 1667 && opt.lightKelvin <= 25000))
+        return fail("--light-kelvin must be 1667-25000 K");
 
     render::StereoRig rig;
     rig.baselineMm = opt.baselineMm;
@@ -106,6 +109,8 @@ int run(const Options& opt) {
     render::Scene scene;
     scene.light.level = opt.light * lightScale;
     scene.light.gradientPerM = {opt.lightGradient[0], opt.lightGradient[1]};
+    if (opt.lightKelvin > 0)
+        scene.light.colour = render::lampColour(opt.lightKelvin);
     const auto paper = render::srgbColour(opt.paper);
     if (!paper)
         return fail("unknown --paper colour '" + opt.paper + "'");
@@ -211,6 +216,9 @@ int main(int argc, char** argv) {
                            "(mm, deg; cols x rows inner corners)");
     sceneGroup->add_option("--light", opt.light, "Light level (1 = daylight office; 0.4 = dim)")
         ->capture_default_str();
+    sceneGroup->add_option("--light-kelvin", opt.lightKelvin,
+                           "The lamp's colour temperature, 1667-25000 K; the cameras stay balanced "
+                           "for 5000 K (default: that white)");
     sceneGroup
         ->add_option("--light-gradient", opt.lightGradient,
                      "Relative change of the light per metre: x,y")

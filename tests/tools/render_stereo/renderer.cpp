@@ -67,7 +67,7 @@ public:
     Rgb shade(const Hit& hit) const {
         if (hit.object < 0)
             return {0, 0, 0};
-        return hit.albedo * scene_.light.irradiance(hit.point, hit.normal);
+        return hit.albedo.mul(scene_.light.colour) * scene_.light.irradiance(hit.point, hit.normal);
     }
 
     // Lens vignetting along a ray: 1 - v (1 - cos^4 of the field angle).

@@ -55,6 +55,37 @@ double Lighting::irradiance(const Vec3& point, const Vec3& normal) const {
     return level * std::max(0.0, falloff) * std::abs(normal[2]);
 }
 
+namespace {
+
+// The Planckian locus' CIE 1931 (x, y) at `kelvin` (Kim et al., US patent 7024034, 1667-25000 K).
+cv::Vec2d planckianXy(double kelvin) {
+    const double t = kelvin, t2 = t * t, t3 = t2 * t;
+    const double x = t <= 4000 ? -0.2661239e9 / t3 - 0.2343589e6 / t2 + 0.8776956e3 / t + 0.179910
+                               : -3.0258469e9 / t3 + 2.1070379e6 / t2 + 0.2226347e3 / t + 0.240390;
+    const double x2 = x * x, x3 = x2 * x;
+    const double y = t <= 2222   ? -1.1063814 * x3 - 1.34811020 * x2 + 2.18555832 * x - 0.20219683
+                     : t <= 4000 ? -0.9549476 * x3 - 1.37418593 * x2 + 2.09137015 * x - 0.16748867
+                                 : 3.0817580 * x3 - 5.87338670 * x2 + 3.75112997 * x - 0.37001483;
+    return {x, y};
+}
+
+// Linear sRGB (D65) of the chromaticity (x, y) at luminance Y = 1.
+Rgb linearRgbOfXy(const cv::Vec2d& xy) {
+    const cv::Vec3d xyz(xy[0] / xy[1], 1, (1 - xy[0] - xy[1]) / xy[1]);
+    const cv::Matx33d toRgb(3.2406, -1.5372, -0.4986, -0.9689, 1.8758, 0.0415, 0.0557, -0.2040,
+                            1.0570);
+    return toRgb * xyz;
+}
+
+} // namespace
+
+Rgb lampColour(double kelvin, double balancedKelvin) {
+    const Rgb lamp = linearRgbOfXy(planckianXy(kelvin));
+    const Rgb white = linearRgbOfXy(planckianXy(balancedKelvin));
+    const Rgb tint(lamp[0] / white[0], lamp[1] / white[1], lamp[2] / white[2]);
+    return tint * (1 / (0.2126 * tint[0] + 0.7152 * tint[1] + 0.0722 * tint[2]));
+}
+
 std::optional<cv::Vec3d> srgbColour(std::string_view name) {
     static const std::map<std::string_view, cv::Vec3d> named{
         {"ruby", {134, 26, 34}},    // RAL 3003 ruby red

@@ -102,9 +102,12 @@ struct SceneObject {
 
 // Irradiance at a rig point P (mm): level * (1 + gradient . (P.x, P.y) / 1000), times the
 // cosine between the surface normal and the light, which shines along +Z from behind the rig.
+// `colour` multiplies each reflectance: the lamp's white relative to the one the cameras are
+// balanced for (lampColour), (1, 1, 1) under that light.
 struct Lighting {
     double level = 1.0;
     cv::Vec2d gradientPerM{0.12, -0.08};
+    Rgb colour{1, 1, 1};
 
     double irradiance(const Vec3& point, const Vec3& normal) const;
 };
@@ -125,6 +128,14 @@ struct StereoRig {
     Pose leftPose() const { return {{-baselineMm / 2, 0, 0}, leftRotation}; }
     Pose rightPose() const { return {{baselineMm / 2, 0, 0}, rightRotation}; }
 };
+
+// The white balance of the cameras' ISP: the colour temperature they are calibrated for (a
+// daylight office), so a lamp of another temperature tints the scene.
+constexpr double kBalancedKelvin = 5000;
+// A black body's light at `kelvin` (1667-25000 K, the Planckian locus of Kim et al. 2002,
+// CIE 1931 xy to linear sRGB) divided channel by channel by that of `balancedKelvin`, scaled
+// to a luminance (Rec. 709 Y) of 1: what a white paper looks like to the balanced camera.
+Rgb lampColour(double kelvin, double balancedKelvin = kBalancedKelvin);
 
 // Named colours, as sRGB 0..255: "ruby" (RAL 3003, 134/26/34), "paper" (off-white),
 // "orange" (RAL 2000), "black", "white", or "R/G/B".
