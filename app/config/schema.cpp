@@ -14,7 +14,8 @@ void describe(Config& c, Binder& b) {
     b.integer("hue_high_max", v.red.hueHighMax, 0, 179, "upper red band, last hue");
     b.integer("sat_min", v.red.satMin, 0, 255, "least saturation that counts as red");
     b.integer("sat_max", v.red.satMax, 0, 255, "most saturation that counts as red");
-    b.integer("val_min", v.red.valMin, 0, 255, "least brightness (darker is shadow)");
+    b.integer("val_min", v.red.valMin, 0, 255,
+              "least brightness: darker, noise decides hue and saturation");
     b.integer("val_max", v.red.valMax, 0, 255, "most brightness (brighter is glare)");
     b.integer("erode_iterations", v.erodeIterations, 0, 20, "erosions of the red mask");
     b.integer("erode_kernel_size", v.erodeKernelSize, 1, 15, "odd size of the erosion square");

@@ -16,7 +16,7 @@ struct RedThreshold {
     int hueHighMax = 179;
     int satMin = 131;
     int satMax = 255;
-    int valMin = 100;
+    int valMin = 40; // not the thesis' 100: see docs/method.md 1 (issue 16)
     int valMax = 235;
 
     bool operator==(const RedThreshold&) const = default;

@@ -25,7 +25,9 @@ namespace {
 
 using core::PixelFormat;
 
-const char* const kMethods[] = {"reference", "seed", "fused"};
+// fused_v100: the fused detector with the thesis' brightness floor V >= 100, the default
+// before issue 16 (now V >= 40), to show what the lower floor costs in one run.
+const char* const kMethods[] = {"reference", "seed", "fused", "fused_v100"};
 const char* const kFormats[] = {"bgr", "yuyv"};
 const cv::Size kSizes[] = {{640, 480}, {1280, 720}};
 
@@ -84,7 +86,15 @@ public:
             return reference_.detect(frame, format).candidates;
         if (method_ == "seed")
             return seed_.detect(frame, format).m00;
+        if (method_ == "fused_v100")
+            return fusedV100_.detect(frame, format).candidates;
         return fused_.detect(frame, format).candidates;
+    }
+
+    static vision::VisionSettings thesisFloor() {
+        vision::VisionSettings s;
+        s.red.valMin = 100;
+        return s;
     }
 
 private:
@@ -92,6 +102,7 @@ private:
     test::ReferenceDetector reference_;
     SeedMethod seed_;
     vision::TargetDetector fused_;
+    vision::TargetDetector fusedV100_{thesisFloor()};
 };
 
 void detectFrames(benchmark::State& state, const std::string& method, PixelFormat format,
@@ -156,9 +167,10 @@ public:
                 if (at("fused") <= 0)
                     continue;
                 std::printf("%-15s reference %.3f  seed %.3f  fused %.4f  ->  %.1fx the reference, "
-                            "%.1fx the seed\n",
+                            "%.1fx the seed; with V >= 100 %.4f (fused / that %.2f)\n",
                             group.c_str(), at("reference"), at("seed"), at("fused"),
-                            at("reference") / at("fused"), at("seed") / at("fused"));
+                            at("reference") / at("fused"), at("seed") / at("fused"),
+                            at("fused_v100"), at("fused") / at("fused_v100"));
             }
     }
 

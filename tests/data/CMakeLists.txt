@@ -3,10 +3,11 @@
 # negatives' status words, the datasets' bookkeeping, the renderer's reproducibility and the
 # accuracy table and plot, the calibration gates (issue 7), the image loader against OpenCV's,
 # the fused detector against the OpenCV reference on every frame (issue 15), damaged frames
-# against the consistency rule (issue 14). The frames
+# against the consistency rule (issue 14), the light gates of issue 16 (light_test). The frames
 # themselves live in the folders next to this file.
 set(data_libs rangefinder_cli rangefinder_render rangefinder_test_support opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
-foreach(unit datasets experiments negatives renderer report calibration codecs consistency)
+foreach(unit datasets experiments negatives renderer report calibration codecs consistency
+        light)
     rangefinder_add_gtest(data_${unit}_test SOURCES ${unit}_test.cpp LIBS ${data_libs}
                           LABELS data)
     target_compile_definitions(data_${unit}_test PRIVATE

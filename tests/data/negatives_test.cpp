@@ -28,7 +28,7 @@ std::vector<Case> cases() {
 
 TEST(TheNegativeFrames, EachAnswerTheStatusWordTheirManifestExpects) {
     const std::vector<Case> all = cases();
-    ASSERT_EQ(all.size(), 11u);
+    ASSERT_EQ(all.size(), 12u);
     for (const Case& c : all)
         EXPECT_EQ(ranging::toString(c.row.pair.status), c.expect) << c.name;
 }

@@ -3,7 +3,8 @@
 # Regenerates the recorded-frame datasets in tests/data/ with the stereo scene renderer.
 # Usage: tests/tools/make_datasets.sh [NAME...]   (default: all of them; BUILD_DIR=build)
 # Names: sample exp1 exp2 exp3 exp4 exp5 negatives calib calib_mixed chess (chess_c270 and
-# chess_mixed) stereo (stereo_c270 and stereo_mixed) board. Same script, same bytes.
+# chess_mixed) stereo (stereo_c270 and stereo_mixed) board exposure colour red_things. Same
+# script, same bytes.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${BUILD_DIR:-build}
@@ -402,7 +403,7 @@ make_negatives() {
     local cases=(
         "no_target||empty|--no-target"
         "no_target||orange_only|--no-target --object disc:x=0,y=0,z=350,d=82,colour=orange"
-        "no_target||dim_light|--target-cm 35 --light 0.45"
+        "ok|35.0|dim_light|--target-cm 35 --light 0.45"
         "target_cut_off|35.0|cut_off_bottom|--target-cm 35 --target-offset-mm 0,130"
         "target_cut_off|30.0|cut_off_in_right_camera_only|--target-cm 30 --target-offset-mm -110,0"
         "not_round||red_square|--no-target --object rect:x=0,y=0,z=350,w=72,h=72,roll=10"
@@ -411,6 +412,7 @@ make_negatives() {
         "out_of_range|62.0|too_far|--target-cm 62"
         "ok|35.0|orange_and_small_red_distractors|--target-cm 35 --object disc:x=-150,y=90,z=420,d=60,colour=orange --object rect:x=140,y=-90,z=330,w=25,h=18"
         "ok|40.0|dim_but_measurable|--target-cm 40 --light 0.65"
+        "no_target||dark_room|--target-cm 35 --light 0.05"
     )
     local entry expect actual what options
     {
@@ -440,11 +442,121 @@ make_negatives() {
     echo "Measure it: \`rangefinder measure --dataset tests/data/$name\`." >>"$data/$name/README.md"
 }
 
+# Issue 16, light: the disc under other light than the calibration's (calib: level 1, the
+# 5000 K the cameras are balanced for), at four distances of 25-50 cm inside calib's span.
+light_distances="27.5 32.5 40.0 47.5"
+
+# light_set NAME SEED0 COLUMN "VALUES" OPTION: for each value V, the pairs rendered with
+# OPTION V (and the jitter); the manifest's COLUMN holds V.
+light_set() {
+    local name=$1 seed=$2 column=$3 values=$4 option=$5
+    begin "$name" "left,right,actual_cm,seed,$column"
+    local v z stem
+    for v in $values; do
+        for z in $light_distances; do
+            stem="${v}_${z}cm"
+            # shellcheck disable=SC2086
+            "$render" --left "$data/$name/${stem}_left.jpg" --right "$data/$name/${stem}_right.jpg" \
+                --target-cm "$z" --seed "$seed" "$option" "$v" $jitter
+            echo "${stem}_left.jpg,${stem}_right.jpg,$z,$seed,$v" >>"$data/$name/manifest.csv"
+            seed=$((seed + 1))
+        done
+    done
+}
+
+# light_readme NAME TITLE TEXT COLUMN OPTION
+light_readme() {
+    local name=$1 title=$2 text=$3 column=$4 option=$5
+    local first l r z s v
+    first=$(sed -n 2p "$data/$name/manifest.csv")
+    IFS=, read -r l r z s v <<<"$first"
+    cat >"$data/$name/README.md" <<EOF
+# $name: $title
+
+$text
+
+Made by \`tests/tools/make_datasets.sh $name\` with the stereo scene renderer
+(\`tests/tools/render_stereo/\`, built as \`build/tests/tools/render_stereo/render_stereo_scene\`).
+Each row of \`manifest.csv\` is one run, with ACTUAL_CM, SEED and ${column^^} from the row:
+
+    render_stereo_scene --left LEFT --right RIGHT --target-cm ACTUAL_CM --seed SEED \\
+        $option ${column^^} $jitter
+
+The first row, exactly:
+
+    render_stereo_scene --left $l --right $r --target-cm $z --seed $s $option $v $jitter
+
+Measure it with the profile of the identical rig (\`rangefinder calibrate --dataset tests/data/calib\`
+and \`calibrate-stereo --dataset tests/data/chess_c270 --board 9x6 --square-mm 25\` into one
+PROFILE.toml): \`rangefinder measure --dataset tests/data/$name --profile PROFILE.toml --json\`.
+EOF
+}
+
+make_exposure() {
+    light_set exposure 9500 light "0.4 0.5 0.7 1.0 1.4 2.0" --light
+    light_readme exposure "the disc from 0.4 to 2.0 times the calibration's light" \
+        "Two C270-like cameras 80 mm apart (the rig of calib), the disc centred at 27.5, 32.5, 40 and
+47.5 cm, with the scene's light at 0.4, 0.5, 0.7, 1.0, 1.4 and 2.0 times that of
+calib. Light level and exposure are one linear factor before the sensor: at 2.0 the paper
+clips to 255 in every channel (and the disc's edge pixels with it)." light --light
+}
+
+make_colour() {
+    light_set colour 9600 kelvin "2700 4000 5000 6500" --light-kelvin
+    light_readme colour "the disc under lamps of 2700 to 6500 K, the white balance fixed" \
+        "The rig of calib, whose white balance is fixed for 5000 K: a warm 2700 K lamp makes the paper
+orange, 4000 K cream, 6500 K bluish (the lamp's black-body white over 5000 K's, at the same
+luminance). The disc centred at 27.5, 32.5, 40 and 47.5 cm." kelvin --light-kelvin
+}
+
+# Red things that are not the disc, under the light of exposure and colour: none may be ok.
+make_red_things() {
+    local name=red_things seed=9700
+    begin "$name" "left,right,actual_cm,seed,case,light"
+    local objects=(
+        "orange_note|disc:x=0,y=0,z=350,d=82,colour=orange"
+        "red_square|rect:x=0,y=0,z=350,w=72,h=72,roll=10"
+        "red_bar|rect:x=0,y=10,z=320,w=120,h=40"
+        "red_bar_cut_by_border|rect:x=0,y=150,z=300,w=100,h=100"
+        "red_strip|rect:x=-40,y=-30,z=400,w=200,h=12,roll=20"
+    )
+    local lights=("light|0.4" "light|1.0" "light|2.0" "light-kelvin|2700" "light-kelvin|6500")
+    local entry what object light option value stem
+    {
+        echo "# red_things: red and orange things that are not the disc, in every light"
+        echo
+        echo "No disc: an orange note, a red square, a red bar, a red bar cut by the frame's border"
+        echo "and a thin red strip, each at 0.4, 1.0 and 2.0 times the calibration's light and under"
+        echo "2700 K and 6500 K lamps (the cameras balanced for 5000 K). No pair may be \`ok\`: the"
+        echo "false-positive rate of the detection rule (\`tests/data/light_test.cpp\`). Made by"
+        echo "\`tests/tools/make_datasets.sh red_things\`; each row, exactly (\`render_stereo_scene\` is"
+        echo "\`build/tests/tools/render_stereo/render_stereo_scene\`):"
+        echo
+    } >"$data/$name/README.md"
+    for entry in "${objects[@]}"; do
+        IFS='|' read -r what object <<<"$entry"
+        for light in "${lights[@]}"; do
+            IFS='|' read -r option value <<<"$light"
+            stem="${what}_${option#light-}_$value"
+            "$render" --left "$data/$name/${stem}_left.jpg" --right "$data/$name/${stem}_right.jpg" \
+                --no-target --object "$object" "--$option" "$value" --seed "$seed"
+            echo "${stem}_left.jpg,${stem}_right.jpg,,$seed,$what,--$option $value" \
+                >>"$data/$name/manifest.csv"
+            echo "    render_stereo_scene --left ${stem}_left.jpg --right ${stem}_right.jpg --no-target --object $object --$option $value --seed $seed" \
+                >>"$data/$name/README.md"
+            seed=$((seed + 1))
+        done
+    done
+    echo "
+Measure it: \`rangefinder measure --dataset tests/data/$name --json\`." >>"$data/$name/README.md"
+}
+
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(sample exp1 exp2 exp3 exp4 exp5 negatives calib chess stereo board)
+[ ${#names[@]} -gt 0 ] || names=(sample exp1 exp2 exp3 exp4 exp5 negatives calib chess stereo board exposure colour red_things)
 for n in "${names[@]}"; do
     case $n in
     sample | exp1 | exp2 | exp3 | exp4 | exp5 | negatives | calib | chess | stereo | board) "make_$n" ;;
+    exposure | colour | red_things) "make_$n" ;;
     calib_mixed) make_calib ;;
     chess_c270 | chess_mixed) make_chess ;;
     stereo_c270 | stereo_mixed) make_stereo ;;

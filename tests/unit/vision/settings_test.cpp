@@ -7,13 +7,13 @@
 namespace rangefinder::vision {
 namespace {
 
-TEST(TheVisionDefaults, AreTheThesisValues) {
+TEST(TheVisionDefaults, AreTheThesisValuesButTheBrightnessFloor) {
     const VisionSettings s;
     EXPECT_EQ(s.red.hueLowMax, 10);
     EXPECT_EQ(s.red.hueHighMin, 160);
     EXPECT_EQ(s.red.hueHighMax, 179);
     EXPECT_EQ(s.red.satMin, 131);
-    EXPECT_EQ(s.red.valMin, 100);
+    EXPECT_EQ(s.red.valMin, 40); // the thesis: 100, which loses the disc in a dim room
     EXPECT_EQ(s.red.valMax, 235);
     EXPECT_EQ(s.erodeIterations, 3);
     EXPECT_EQ(s.erodeKernelSize, 3);
