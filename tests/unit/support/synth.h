@@ -12,7 +12,8 @@ namespace rangefinder::test {
 // Colours as BGR.
 inline const cv::Scalar kRuby{34, 26, 134};    // RAL 3003 ruby red, RGB 134,26,34
 inline const cv::Scalar kOrange{0, 140, 255};  // hue ~16 in OpenCV units: outside both bands
-inline const cv::Scalar kShadow{20, 15, 70};   // dark red in shadow: V 70 < 100
+inline const cv::Scalar kShadow{12, 9, 35};    // dark red in deep shadow: V 35 < 40
+inline const cv::Scalar kDimRuby{20, 15, 70};  // the disc in a room a quarter as bright: V 70
 inline const cv::Scalar kPaper{228, 236, 240}; // off-white paper
 
 // A 640x480 (or `size`) frame of plain paper.

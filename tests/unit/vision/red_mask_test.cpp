@@ -38,15 +38,19 @@ TEST(ARedMask, RejectsHuesBetweenTheBands) {
 }
 
 TEST(ARedMask, RejectsShadowsGlareAndPaleColours) {
-    EXPECT_FALSE(isRed(175, 200, 80));  // too dark: V < 100
+    EXPECT_FALSE(isRed(175, 200, 30));  // too dark: V < 40, noise decides H and S
+    EXPECT_TRUE(isRed(175, 200, 80));   // a dim room (the thesis' V >= 100 lost it)
     EXPECT_FALSE(isRed(175, 200, 245)); // glare: V > 235
     EXPECT_FALSE(isRed(175, 100, 200)); // pink: S < 131
 }
 
 TEST(ARedMask, TakesItsLimitsFromTheSettings) {
     RedThreshold wide;
-    wide.valMin = 60;
-    EXPECT_TRUE(isRed(175, 200, 80, wide));
+    wide.valMin = 20;
+    EXPECT_TRUE(isRed(175, 200, 30, wide));
+    RedThreshold thesis;
+    thesis.valMin = 100;
+    EXPECT_FALSE(isRed(175, 200, 80, thesis));
     RedThreshold narrow;
     narrow.hueLowMax = 5;
     EXPECT_FALSE(isRed(8, 200, 150, narrow));

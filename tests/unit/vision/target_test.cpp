@@ -105,6 +105,12 @@ TEST(ADarkRedShadow, IsNoTarget) {
     EXPECT_EQ(detect(frame).status, TargetStatus::NoTarget);
 }
 
+TEST(TheDiscInADimRoom, IsTheTarget) {
+    cv::Mat frame = paper();
+    drawDisc(frame, {320, 240}, 70, test::kDimRuby);
+    EXPECT_EQ(detect(frame).status, TargetStatus::Ok);
+}
+
 TEST(AFrameWithNoRed, IsNoTarget) {
     const Detection d = detect(paper());
     EXPECT_EQ(d.status, TargetStatus::NoTarget);
