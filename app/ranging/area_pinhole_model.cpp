@@ -2,6 +2,7 @@
 // Distance from one camera's blob area through the pinhole model pi (F / d - e)^2.
 #include "app/ranging/area_pinhole_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -42,12 +43,18 @@ Estimate AreaPinholeModel::estimate(const vision::Blob& left, const vision::Blob
             Estimate::single(name_, fit_.distanceFor(areaOf(source_, left, right)),
                              relativeUncertainty_, span_, tiltTerm(source_, left, right)));
     const vision::Blob& blob = source_ == AreaSource::Left ? left : right;
-    const std::optional<double> edge = tilt_->edgeFit ? edgeArea(blob) : std::nullopt;
-    Estimate e =
-        edge ? Estimate::single(name_, tilt_->edgeFit->distanceFor(*edge, view->radiusScale),
-                                tilt_->edgeRelativeUncertainty, span_, kTiltResidual)
-             : Estimate::single(name_, fit_.distanceFor(blob.area, view->radiusScale),
-                                relativeUncertainty_, span_, kTiltResidual);
+    std::optional<double> d = fit_.distanceFor(blob.area, view->radiusScale);
+    // From kEdgeFromDeg to kEdgeFullDeg the edge fit takes over from the blob's.
+    const double w =
+        std::clamp((view->tiltDeg - kEdgeFromDeg) / (kEdgeFullDeg - kEdgeFromDeg), 0.0, 1.0);
+    const std::optional<double> edge = tilt_->edgeFit && w > 0 ? edgeArea(blob) : std::nullopt;
+    const std::optional<double> de =
+        edge ? tilt_->edgeFit->distanceFor(*edge, view->radiusScale) : std::nullopt;
+    if (d && de)
+        d = (1 - w) * *d + w * *de;
+    const double sigma = de ? (1 - w) * relativeUncertainty_ + w * tilt_->edgeRelativeUncertainty
+                            : relativeUncertainty_;
+    Estimate e = Estimate::single(name_, d, sigma, span_, kTiltResidual);
     e.tiltDeg = view->tiltDeg;
     return withCameraDistance(std::move(e));
 }

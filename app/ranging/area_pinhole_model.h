@@ -29,6 +29,13 @@ struct PinholeFit {
 // tilt dataset, tests/data/tilt), as a fraction of the distance.
 inline constexpr double kTiltResidual = 0.002;
 
+// Between these tilts (degrees) the distance goes over from the blob area's to the edge
+// ellipse's: a disc near facing the rig is ranged from its blob area as before (the edge reads
+// 0.86 % near at twice the light, tests/data/exposure), a turned one from its edge (its blob
+// area loses more to the threshold as it catches less light: 1.5 % far at 45 degrees).
+inline constexpr double kEdgeFromDeg = 5;
+inline constexpr double kEdgeFullDeg = 15;
+
 // What an area model needs to see the disc's tilt: the rig's calibration (the cameras'
 // intrinsics) and, when the profile has it, the camera's pinhole fit of its edge's ellipse area.
 struct TiltCorrection {
