@@ -2,6 +2,7 @@
 // Distance from one camera's blob area through the pinhole model pi (F / d - e)^2.
 #include "app/ranging/area_pinhole_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -12,23 +13,53 @@ double PinholeFit::areaAt(double distanceCm) const {
     return r > 0 ? std::numbers::pi * r * r : 0.0;
 }
 
-std::optional<double> PinholeFit::distanceFor(double area) const {
+std::optional<double> PinholeFit::distanceFor(double area, double radiusScale) const {
     if (!std::isfinite(area) || area <= 0 || !(focalPxCm > 0))
         return std::nullopt;
-    const double r = std::sqrt(area / std::numbers::pi) + edgeLossPx;
+    const double r = radiusScale * (std::sqrt(area / std::numbers::pi) + edgeLossPx);
     if (!(r > 0))
         return std::nullopt;
     return focalPxCm / r;
 }
 
 AreaPinholeModel::AreaPinholeModel(PinholeFit fit, DistanceRange span, std::string_view name,
-                                   AreaSource source, double relativeUncertainty)
+                                   AreaSource source, double relativeUncertainty,
+                                   std::optional<TiltCorrection> tilt)
     : fit_(fit), span_(span), name_(name), source_(source),
-      relativeUncertainty_(relativeUncertainty) {}
+      relativeUncertainty_(relativeUncertainty), tilt_(std::move(tilt)) {}
+
+std::optional<TiltView> AreaPinholeModel::tiltView(const vision::Blob& left,
+                                                   const vision::Blob& right) const {
+    if (!tilt_ || source_ == AreaSource::Centre)
+        return std::nullopt;
+    const PairTilt t = pairTilt(left, right, tilt_->rig);
+    return source_ == AreaSource::Left ? t.left : t.right;
+}
 
 Estimate AreaPinholeModel::estimate(const vision::Blob& left, const vision::Blob& right) const {
-    Estimate e = Estimate::single(name_, fit_.distanceFor(areaOf(source_, left, right)),
-                                  relativeUncertainty_, span_, tiltTerm(source_, left, right));
+    const std::optional<TiltView> view = tiltView(left, right);
+    if (!view)
+        return withCameraDistance(
+            Estimate::single(name_, fit_.distanceFor(areaOf(source_, left, right)),
+                             relativeUncertainty_, span_, tiltTerm(source_, left, right)));
+    const vision::Blob& blob = source_ == AreaSource::Left ? left : right;
+    std::optional<double> d = fit_.distanceFor(blob.area, view->radiusScale);
+    // From kEdgeFromDeg to kEdgeFullDeg the edge fit takes over from the blob's.
+    const double w =
+        std::clamp((view->tiltDeg - kEdgeFromDeg) / (kEdgeFullDeg - kEdgeFromDeg), 0.0, 1.0);
+    const std::optional<double> edge = tilt_->edgeFit && w > 0 ? edgeArea(blob) : std::nullopt;
+    const std::optional<double> de =
+        edge ? tilt_->edgeFit->distanceFor(*edge, view->radiusScale) : std::nullopt;
+    if (d && de)
+        d = (1 - w) * *d + w * *de;
+    const double sigma = de ? (1 - w) * relativeUncertainty_ + w * tilt_->edgeRelativeUncertainty
+                            : relativeUncertainty_;
+    Estimate e = Estimate::single(name_, d, sigma, span_, kTiltResidual);
+    e.tiltDeg = view->tiltDeg;
+    return withCameraDistance(std::move(e));
+}
+
+Estimate AreaPinholeModel::withCameraDistance(Estimate e) const {
     if (source_ == AreaSource::Left)
         e.leftCm = e.distanceCm;
     else if (source_ == AreaSource::Right)
