@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
 // Benchmarks of the ranging pipeline: one 640x480 frame through vision (BGR and YUYV), one
-// stereo pair to a distance, a ten-pair reading, and the cubic solve alone.
+// stereo pair to a distance, a ten-pair reading, a tilted disc's pair through every method, and
+// the cubic solve alone.
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "app/ranging/area_cubic_model.h"
+#include "app/ranging/fused_model.h"
 #include "app/ranging/reading.h"
 #include "app/vision/target.h"
 #include "tests/unit/support/synth.h"
+#include "tests/unit/support/tilted_disc.h"
 
 namespace rangefinder {
 namespace {
@@ -63,6 +66,24 @@ void BM_TenPairsFromFrames(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_TenPairsFromFrames)->Unit(benchmark::kMillisecond);
+
+// One pair of a disc turned 30 and 20 degrees at 30 cm through the fused model of a profile
+// with intrinsics: both cameras' tilt-corrected pinhole fits and stereo (disc_pose.h), ~720 edge
+// points a camera as at 25-30 cm.
+void BM_FuseTiltedPair(benchmark::State& state) {
+    const auto model = ranging::makeCalibratedModel(test::idealAreas(), test::idealRig());
+    if (!model)
+        return state.SkipWithError(model.error().c_str());
+    const cv::Vec3d centre(40, 0, 300), normal = test::normalOf(30, 20);
+    const vision::Blob left = test::blobOf(centre, normal, 0, 720);
+    const vision::Blob right = test::blobOf(centre, normal, 80, 720);
+    const ranging::Estimate e = (*model)->estimate(left, right);
+    if (!e.distanceCm || e.methods.size() != 3 || !e.tiltDeg)
+        return state.SkipWithError("the tilted pair has no fused distance of three methods");
+    for (auto _ : state)
+        benchmark::DoNotOptimize((*model)->estimate(left, right));
+}
+BENCHMARK(BM_FuseTiltedPair)->Unit(benchmark::kMicrosecond);
 
 void BM_SolveThesisCubic(benchmark::State& state) {
     const ranging::AreaCubicModel model;

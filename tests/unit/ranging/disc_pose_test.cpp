@@ -8,34 +8,17 @@
 
 #include "app/ranging/disc_pose.h"
 #include "app/ranging/outline.h"
+#include "tests/unit/support/tilted_disc.h"
 
 namespace rangefinder::ranging {
 namespace {
 
+using test::blobOf;
+using test::idealRig;
+using test::imagedEdge;
+using test::normalOf;
+
 constexpr double kDeg = std::numbers::pi / 180;
-
-// A disc's unit normal turned by `yawDeg` about the vertical, then `pitchDeg` about the
-// horizontal axis, from facing the camera (0, 0, 1).
-cv::Vec3d normalOf(double yawDeg, double pitchDeg) {
-    const double y = yawDeg * kDeg, p = pitchDeg * kDeg;
-    return {std::sin(y) * std::cos(p), -std::sin(p), std::cos(y) * std::cos(p)};
-}
-
-// `count` points of the edge of a disc of `radius` at `centre` with `normal`, imaged by a
-// camera at the origin looking along z, in normalized coordinates.
-std::vector<cv::Point2d> imagedEdge(const cv::Vec3d& centre, const cv::Vec3d& normal, double radius,
-                                    int count = 360) {
-    cv::Vec3d u = normal.cross(cv::Vec3d(0, 1, 0));
-    u /= cv::norm(u);
-    const cv::Vec3d v = normal.cross(u);
-    std::vector<cv::Point2d> points;
-    for (int i = 0; i < count; ++i) {
-        const double t = 2 * std::numbers::pi * i / count;
-        const cv::Vec3d x = centre + radius * (std::cos(t) * u + std::sin(t) * v);
-        points.emplace_back(x[0] / x[2], x[1] / x[2]);
-    }
-    return points;
-}
 
 // The pose of the two nearer the true normal.
 DiscPose matching(const std::array<DiscPose, 2>& poses, const cv::Vec3d& normal) {
@@ -84,24 +67,6 @@ TEST(EllipseArea, IsPiABOfAnAxisAlignedEllipseAnywhere) {
     const auto area = ellipseArea(conic);
     ASSERT_TRUE(area);
     EXPECT_NEAR(*area, 6 * std::numbers::pi, 1e-9);
-}
-
-// A rig of two ideal cameras 80 mm apart, the right one at +80 mm in x.
-StereoCalibration idealRig() {
-    StereoCalibration rig;
-    for (CameraIntrinsics* c : {&rig.left, &rig.right})
-        c->matrix = cv::Matx33d(560, 0, 320, 0, 560, 240, 0, 0, 1);
-    rig.translationMm = {-80, 0, 0};
-    return rig;
-}
-
-// The disc's sub-pixel edge as one camera of the ideal rig sees it (camera at `cameraX`).
-vision::Blob blobOf(const cv::Vec3d& centre, const cv::Vec3d& normal, double cameraX) {
-    vision::Blob blob;
-    for (const cv::Point2d& p : imagedEdge(centre - cv::Vec3d(cameraX, 0, 0), normal, 41))
-        blob.edge.emplace_back(static_cast<float>(560 * p.x + 320),
-                               static_cast<float>(560 * p.y + 240));
-    return blob;
 }
 
 TEST(PairTilt, SaysTheTiltAndTheFaceOnRadiusOfEachCamera) {

@@ -6,6 +6,12 @@ add_library(rangefinder_test_support synth.cpp temp_dir.cpp child_process.cpp
 target_link_libraries(rangefinder_test_support PUBLIC rangefinder_vision
     rangefinder_frame_convert opencv_core opencv_imgproc)
 
+# A disc turned in front of an ideal rig (exact edges), for the pose tests and the ranging
+# benchmark.
+add_library(rangefinder_test_discs tilted_disc.cpp)
+target_link_libraries(rangefinder_test_discs PUBLIC rangefinder_ranging rangefinder_vision
+    PRIVATE opencv_imgproc)
+
 # Encoded images and hostile edits of them. Apart, so that only the tests using it load
 # imgcodecs (with its ~140 libraries every test process would start slower).
 find_package(ZLIB REQUIRED)
