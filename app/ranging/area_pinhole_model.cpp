@@ -28,16 +28,19 @@ AreaPinholeModel::AreaPinholeModel(PinholeFit fit, DistanceRange span, std::stri
     : fit_(fit), span_(span), name_(name), source_(source),
       relativeUncertainty_(relativeUncertainty), tilt_(std::move(tilt)) {}
 
-std::optional<TiltView> AreaPinholeModel::tiltView(const vision::Blob& left,
-                                                   const vision::Blob& right) const {
+std::optional<TiltView> AreaPinholeModel::tiltView(const PairTilt& tilt) const {
     if (!tilt_ || source_ == AreaSource::Centre)
         return std::nullopt;
-    const PairTilt t = pairTilt(left, right, tilt_->rig);
-    return source_ == AreaSource::Left ? t.left : t.right;
+    return source_ == AreaSource::Left ? tilt.left : tilt.right;
 }
 
 Estimate AreaPinholeModel::estimate(const vision::Blob& left, const vision::Blob& right) const {
-    const std::optional<TiltView> view = tiltView(left, right);
+    return estimateWithTilt(left, right, tilt_ ? pairTilt(left, right, tilt_->rig) : PairTilt{});
+}
+
+Estimate AreaPinholeModel::estimateWithTilt(const vision::Blob& left, const vision::Blob& right,
+                                            const PairTilt& tilt) const {
+    const std::optional<TiltView> view = tiltView(tilt);
     if (!view)
         return withCameraDistance(
             Estimate::single(name_, fit_.distanceFor(areaOf(source_, left, right)),

@@ -58,14 +58,16 @@ public:
     std::string_view name() const override { return name_; }
     DistanceRange span() const override { return span_; }
     Estimate estimate(const vision::Blob& left, const vision::Blob& right) const override;
+    Estimate estimateWithTilt(const vision::Blob& left, const vision::Blob& right,
+                              const PairTilt& tilt) const override;
     // The tilt correction needs each pair's edge: there is no "mean pair" to ask.
     bool usesAreasOnly() const override { return !tilt_; }
 
     const PinholeFit& fit() const { return fit_; }
 
 private:
-    // This camera's view of the disc's tilt, with a rig and an edge.
-    std::optional<TiltView> tiltView(const vision::Blob& left, const vision::Blob& right) const;
+    // This camera's view of the disc's tilt in `tilt`, with a rig and an edge.
+    std::optional<TiltView> tiltView(const PairTilt& tilt) const;
     Estimate withCameraDistance(Estimate e) const; // leftCm or rightCm: this camera's distance
 
     PinholeFit fit_;

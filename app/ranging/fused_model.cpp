@@ -54,9 +54,10 @@ std::optional<TiltCorrection> tiltCorrection(const std::optional<StereoCalibrati
 } // namespace
 
 FusedModel::FusedModel(std::vector<FusionPart> parts, std::string name,
-                       std::optional<cv::Size> imageSize, ConsistencyRule rule, double maxTiltDeg)
+                       std::optional<cv::Size> imageSize, ConsistencyRule rule, double maxTiltDeg,
+                       std::optional<StereoCalibration> rig)
     : parts_(std::move(parts)), name_(std::move(name)), imageSize_(imageSize), rule_(rule),
-      maxTiltDeg_(maxTiltDeg) {}
+      maxTiltDeg_(maxTiltDeg), rig_(std::move(rig)) {}
 
 DistanceRange FusedModel::span() const {
     DistanceRange s{0, 0};
@@ -97,11 +98,15 @@ Estimate FusedModel::estimate(const vision::Blob& left, const vision::Blob& righ
     bool partsConsistent = true;
     std::vector<double> tilts; // each part's view of the disc's tilt
     std::vector<int> groups;   // of each method: the area parts are one, each other part its own
+    const bool discs = left.round && right.round;
+    const std::optional<PairTilt> tilt =
+        rig_ ? std::optional(discs ? pairTilt(left, right, *rig_) : PairTilt{}) : std::nullopt;
     for (std::size_t i = 0; i < parts_.size(); ++i) {
         const FusionPart& p = parts_[i];
-        if (p.discOnly && !(left.round && right.round))
+        if (p.discOnly && !discs)
             continue;
-        const Estimate part = p.model->estimate(left, right);
+        const Estimate part =
+            tilt ? p.model->estimateWithTilt(left, right, *tilt) : p.model->estimate(left, right);
         partsConsistent = partsConsistent && part.consistent;
         e.leftCm = e.leftCm ? e.leftCm : part.leftCm;
         e.rightCm = e.rightCm ? e.rightCm : part.rightCm;
@@ -193,7 +198,8 @@ makeCalibratedModel(const std::optional<AreaCalibration>& area,
     if (parts.empty())
         return tl::unexpected(
             std::string("the profile has neither area fits nor a stereo calibration"));
-    return std::make_unique<FusedModel>(std::move(parts), "fused", imageSize, rule, maxTiltDeg);
+    return std::make_unique<FusedModel>(std::move(parts), "fused", imageSize, rule, maxTiltDeg,
+                                        stereo);
 }
 
 } // namespace rangefinder::ranging

@@ -32,11 +32,14 @@ struct FusionPart {
 // still scatter by more than their sigmas say (reduced chi-square above 1), the combined sigma is
 // widened by its square root (Birge's ratio), so the uncertainty stays honest. The disc's tilt is
 // the mean of the parts' (Estimate::tiltDeg); above `maxTiltDeg` the estimate is tooTilted.
+// Given the `rig` its parts were made with, the pair's tilt (pairTilt: undistorting both edges
+// and fitting their conics) is worked out once, for a pair of discs, and handed to every part.
 class FusedModel final : public DistanceModel {
 public:
     explicit FusedModel(std::vector<FusionPart> parts, std::string name = "fused",
                         std::optional<cv::Size> imageSize = std::nullopt, ConsistencyRule rule = {},
-                        double maxTiltDeg = kDefaultMaxTiltDeg);
+                        double maxTiltDeg = kDefaultMaxTiltDeg,
+                        std::optional<StereoCalibration> rig = std::nullopt);
 
     std::string_view name() const override { return name_; }
     DistanceRange span() const override; // the nearest to the farthest any part covers
@@ -51,6 +54,7 @@ private:
     std::optional<cv::Size> imageSize_;
     ConsistencyRule rule_;
     double maxTiltDeg_;
+    std::optional<StereoCalibration> rig_;
 };
 
 enum class AreaFit {

@@ -67,6 +67,7 @@ struct Estimate {
 };
 
 class CameraIntrinsics;
+struct PairTilt;
 
 class DistanceModel {
 public:
@@ -80,6 +81,13 @@ public:
 
     // The distance to a target measured as `left` and `right` in one stereo pair.
     virtual Estimate estimate(const vision::Blob& left, const vision::Blob& right) const = 0;
+    // estimate() with the pair's tilt already known (pairTilt over the rig the model was made
+    // with, disc_pose.h): a FusedModel works it out once for all its parts. A model that does
+    // not look at the tilt ignores it.
+    virtual Estimate estimateWithTilt(const vision::Blob& left, const vision::Blob& right,
+                                      const PairTilt& /*tilt*/) const {
+        return estimate(left, right);
+    }
 
     // estimate().distanceCm: nullopt when the model has no answer for these measurements.
     std::optional<double> distanceCm(const vision::Blob& left, const vision::Blob& right) const {

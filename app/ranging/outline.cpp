@@ -3,6 +3,7 @@
 #include "app/ranging/outline.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -159,14 +160,22 @@ std::optional<cv::Matx33d> fitConic(std::span<const cv::Point2d> points) {
     if (!(s > 0))
         return std::nullopt;
     // (x^2 - y^2) a + xy b + x d + y e + f = -y^2, with c = 1 - a.
+    // The normal equations' upper triangle, summed in plain doubles (a Matx outer product per
+    // point cost a pair of tilted discs half its time, pipeline_bench BM_FuseTiltedPair).
     cv::Matx<double, 5, 5> ata = cv::Matx<double, 5, 5>::zeros();
     cv::Vec<double, 5> atb = cv::Vec<double, 5>::all(0);
     for (const auto& p : points) {
         const double x = (p.x - mean.x) / s, y = (p.y - mean.y) / s;
-        const cv::Vec<double, 5> row(x * x - y * y, x * y, x, y, 1);
-        ata += row * row.t();
-        atb += -y * y * row;
+        const std::array<double, 5> row{x * x - y * y, x * y, x, y, 1};
+        for (int i = 0; i < 5; ++i) {
+            atb[i] -= y * y * row[i];
+            for (int j = i; j < 5; ++j)
+                ata(i, j) += row[i] * row[j];
+        }
     }
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < i; ++j)
+            ata(i, j) = ata(j, i);
     cv::Vec<double, 5> q;
     if (!cv::solve(ata, atb, q, cv::DECOMP_CHOLESKY))
         return std::nullopt;

@@ -64,10 +64,14 @@ std::optional<std::string> StereoModel::frameSizeError(cv::Size size) const {
 }
 
 Estimate StereoModel::estimate(const vision::Blob& left, const vision::Blob& right) const {
+    return estimateWithTilt(
+        left, right, left.round && right.round ? pairTilt(left, right, calibration_) : PairTilt{});
+}
+
+Estimate StereoModel::estimateWithTilt(const vision::Blob& left, const vision::Blob& right,
+                                       const PairTilt& tilt) const {
     Estimate e;
     // The disc's plane: its normal from the cameras' edges (disc_pose.h), else facing the rig.
-    const PairTilt tilt =
-        left.round && right.round ? pairTilt(left, right, calibration_) : PairTilt{};
     const cv::Vec3d normal = tilt.left    ? tilt.left->normal
                              : tilt.right ? tilt.right->normal
                                           : depthAxis_;

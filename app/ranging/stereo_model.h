@@ -50,6 +50,8 @@ public:
     // and the calibration's (its stereo RMS error over sqrt(views) as a disparity error, its
     // focal lengths' as a scale error).
     Estimate estimate(const vision::Blob& left, const vision::Blob& right) const override;
+    Estimate estimateWithTilt(const vision::Blob& left, const vision::Blob& right,
+                              const PairTilt& tilt) const override;
 
     const StereoCalibration& calibration() const { return calibration_; }
 

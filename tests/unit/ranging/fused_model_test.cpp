@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 // Unit tests of the fusion of distance methods by their variances, and of span flags.
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "app/ranging/area_pinhole_model.h"
 #include "app/ranging/fused_model.h"
+#include "app/ranging/stereo_model.h"
+#include "tests/unit/support/tilted_disc.h"
 
 namespace rangefinder::ranging {
 namespace {
@@ -118,6 +123,39 @@ TEST(TheCalibratedModel, SaysWhatTheProfileLacks) {
         makeCalibratedModel(std::nullopt, std::nullopt, AreaFit::Pinhole, Methods::Stereo);
     ASSERT_FALSE(model);
     EXPECT_NE(model.error().find("no stereo calibration"), std::string::npos);
+}
+
+// The calibrated model works the pair's tilt out once and hands it to its parts: each method
+// must answer as it does asked on its own, which works the tilt out for itself.
+TEST(TheCalibratedModel, HandsItsPartsThePairsTiltAsTheyWouldWorkItOut) {
+    const StereoCalibration rig = test::idealRig();
+    const AreaCalibration areas = test::idealAreas();
+    const auto model = makeCalibratedModel(areas, rig);
+    ASSERT_TRUE(model);
+    const cv::Vec3d centre(40, 10, 300), normal = test::normalOf(30, -20);
+    const vision::Blob left = test::blobOf(centre, normal, 0),
+                       right = test::blobOf(centre, normal, 80);
+    const Estimate fused = (*model)->estimate(left, right);
+    ASSERT_EQ(fused.methods.size(), 3u);
+    const TiltCorrection tilt{rig, areas.edgeLeft->fit, 1e-3};
+    const AreaPinholeModel pinholeLeft(areas.pinholeLeft.fit, areas.span, "pinhole_left",
+                                       AreaSource::Left, 1e-3, tilt);
+    const AreaPinholeModel pinholeRight(areas.pinholeRight.fit, areas.span, "pinhole_right",
+                                        AreaSource::Right, 1e-3, tilt);
+    const StereoModel stereo(rig);
+    for (const DistanceModel* alone :
+         std::initializer_list<const DistanceModel*>{&pinholeLeft, &pinholeRight, &stereo}) {
+        const Estimate own = alone->estimate(left, right);
+        ASSERT_TRUE(own.distanceCm) << alone->name();
+        const auto m =
+            std::find_if(fused.methods.begin(), fused.methods.end(),
+                         [&](const MethodEstimate& e) { return e.method == alone->name(); });
+        ASSERT_NE(m, fused.methods.end()) << alone->name();
+        EXPECT_DOUBLE_EQ(m->distanceCm, *own.distanceCm) << alone->name();
+    }
+    ASSERT_TRUE(fused.tiltDeg);
+    EXPECT_NEAR(*fused.tiltDeg, std::acos(normal[2]) * 180 / std::numbers::pi, 0.1);
+    EXPECT_NEAR(*fused.distanceCm, cv::norm(centre) / 10, 0.3); // the centre's depth, about
 }
 
 } // namespace
