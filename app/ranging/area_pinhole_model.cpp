@@ -47,9 +47,12 @@ Estimate AreaPinholeModel::estimateWithTilt(const vision::Blob& left, const visi
                              relativeUncertainty_, span_, tiltTerm(source_, left, right)));
     const vision::Blob& blob = source_ == AreaSource::Left ? left : right;
     std::optional<double> d = fit_.distanceFor(blob.area, view->radiusScale);
-    // From kEdgeFromDeg to kEdgeFullDeg the edge fit takes over from the blob's.
+    // The edge fit's weight: all of it, or with clipped surroundings from kEdgeFromDeg to
+    // kEdgeFullDeg.
     const double w =
-        std::clamp((view->tiltDeg - kEdgeFromDeg) / (kEdgeFullDeg - kEdgeFromDeg), 0.0, 1.0);
+        blob.edgeClippedShare <= kMaxClippedShare
+            ? 1.0
+            : std::clamp((view->tiltDeg - kEdgeFromDeg) / (kEdgeFullDeg - kEdgeFromDeg), 0.0, 1.0);
     const std::optional<double> edge = tilt_->edgeFit && w > 0 ? edgeArea(blob) : std::nullopt;
     const std::optional<double> de =
         edge ? tilt_->edgeFit->distanceFor(*edge, view->radiusScale) : std::nullopt;

@@ -29,10 +29,14 @@ struct PinholeFit {
 // tilt dataset, tests/data/tilt), as a fraction of the distance.
 inline constexpr double kTiltResidual = 0.002;
 
-// Between these tilts (degrees) the distance goes over from the blob area's to the edge
-// ellipse's: a disc near facing the rig is ranged from its blob area as before (the edge reads
-// 0.86 % near at twice the light, tests/data/exposure), a turned one from its edge (its blob
-// area loses more to the threshold as it catches less light: 1.5 % far at 45 degrees).
+// The distance comes from the edge ellipse's area, which no lamp's colour moves: under a warm
+// lamp the paper turns orange and the pixels the disc's rim half covers pass the red rule, so
+// the blob area grows (1.2 % near at 2700 K, tests/data/colour). But where the sensor clipped
+// more than kMaxClippedShare of the surroundings (white paper at twice the exposure) the edge
+// is pulled in (0.9 % far at 2.0x, tests/data/exposure): then between these tilts (degrees) the
+// distance goes over from the blob area's (a disc near facing the rig) to the edge's (a turned
+// one, whose blob area loses more to the threshold as it catches less light: 1.5 % far at 45).
+inline constexpr double kMaxClippedShare = 0.1;
 inline constexpr double kEdgeFromDeg = 5;
 inline constexpr double kEdgeFullDeg = 15;
 

@@ -127,6 +127,21 @@ bool meanOver(const cv::Mat& value, const BitMask& mask, float& mean) {
     return true;
 }
 
+// The share of `mask`'s pixels whose green or blue is at the top code.
+float clippedShare(const cv::Mat& bgr, const BitMask& mask) {
+    long clipped = 0, count = 0;
+    for (int y = 0; y < bgr.rows; ++y) {
+        const auto* px = bgr.ptr<cv::Vec3b>(y);
+        const std::uint64_t* m = mask.row(y);
+        for (int w = 0; w < mask.words(); ++w)
+            for (std::uint64_t bits = m[w]; bits != 0; bits &= bits - 1, ++count) {
+                const cv::Vec3b& p = px[64 * w + std::countr_zero(bits)];
+                clipped += p[0] == 255 || p[1] == 255;
+            }
+    }
+    return count > 0 ? static_cast<float>(double(clipped) / double(count)) : 0.0f;
+}
+
 // Coverage by the target: 1 inside, 0 around it, 0.5 on the edge (stored less 0.5), where
 // `out` is the surroundings' local level. b.positive marks where it is >= 0.
 float coverage(float v, float sum, float count, float around, float scale) {
@@ -230,6 +245,7 @@ Edge subpixelEdge(const cv::Mat& bgr, const cv::Mat& target, cv::Point origin, i
     if (!meanOver(b.value, b.inside, inside) || !meanOver(b.value, b.ring, around) ||
         std::abs(around - inside) < kMinContrast)
         return edge;
+    edge.clippedShare = clippedShare(bgr, b.ring);
     // The light is not even (a gradient across the scene, the lens' vignetting): 6 % across a
     // 1 m board at 2 m, which would tilt its edges by half a pixel. Light scales the target
     // and its surroundings alike, so the surroundings' local level (the ring's mean within

@@ -61,10 +61,13 @@ cv::Rect edgeRegion(cv::Rect box, int erosionRadiusPx, cv::Size frame);
 // a pixel half covered by the target is then at 0.5 whatever the light, the white balance or
 // the blur (a symmetric blur moves a straight edge's halfway line nowhere). The red mask's
 // edge is biased instead: a pixel needs about 90 % red to pass S >= 131. Empty when the target
-// does not stand out from its surroundings.
+// does not stand out from its surroundings. Only a sensor that clips the surroundings (green
+// or blue at code 255: white paper at twice the exposure) hides their level and pulls the line
+// in; clippedShare says how much of the ring it clipped.
 struct Edge {
     std::vector<cv::Point2f> points;
     std::vector<cv::Point2f> normals; // at each point, unit length, pointing out of the target
+    float clippedShare = 0;           // of the ring's pixels, those with green or blue at 255
 };
 Edge subpixelEdge(const cv::Mat& bgr, const cv::Mat& target, cv::Point origin, int erosionRadiusPx,
                   EdgeBuffers& buffers, const EdgePrimitives& primitives = kFastEdgePrimitives);

@@ -100,6 +100,7 @@ void addEdge(Blob& blob, const cv::Mat& bgr, cv::Rect region, const ComponentIma
                              buffers, primitives);
     blob.edge = std::move(edge.points);
     blob.edgeNormals = std::move(edge.normals);
+    blob.edgeClippedShare = edge.clippedShare;
 }
 
 } // namespace rangefinder::vision

@@ -41,6 +41,7 @@ struct Blob {
     // empty when the fit is off or failed. Only the target (status ok) gets them.
     std::vector<cv::Point2f> edge;
     std::vector<cv::Point2f> edgeNormals; // for each edge point, out of the target
+    float edgeClippedShare = 0;           // Edge::clippedShare: how far to trust the edge's area
 };
 
 struct Detection {

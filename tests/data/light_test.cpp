@@ -67,40 +67,16 @@ TEST(TheExposureFrames, AreOkAndWithinHalfAPercentFromPointFourToTwiceTheLight) 
     }
 }
 
-TEST(TheColourFrames, AreOkAndWithinHalfAPercentWithStereoUnderEveryLamp) {
-    const auto lamps = byLight("colour", "kelvin", ranging::Methods::Stereo);
-    ASSERT_EQ(lamps.size(), 4u);
-    expectEveryPairOkWithinHalfAPercent(lamps);
-}
-
-TEST(TheColourFrames, AreOkAndWithinHalfAPercentWithEveryMethodUnderColdLight) {
-    for (const ranging::Methods m : {ranging::Methods::Area, ranging::Methods::All}) {
+// Under a warm lamp with the white balance fixed the paper turns orange and the pixels the
+// disc's rim half covers pass the red rule: the blob area read 1.2 % near at 2700 K (and fused,
+// `inconsistent`). The area methods range from the sub-pixel edge, which no lamp's colour moves.
+TEST(TheColourFrames, AreOkAndWithinHalfAPercentWithEveryMethodUnderEveryLamp) {
+    for (const ranging::Methods m :
+         {ranging::Methods::Area, ranging::Methods::Stereo, ranging::Methods::All}) {
         SCOPED_TRACE(nameOf(m));
-        auto lamps = byLight("colour", "kelvin", m);
-        std::erase_if(lamps, [](const auto& l) { return std::stod(l.first) < 5000; });
-        ASSERT_EQ(lamps.size(), 2u); // 5000 K, the balanced white, and 6500 K
+        const auto lamps = byLight("colour", "kelvin", m);
+        ASSERT_EQ(lamps.size(), 4u); // 2700, 4000, 5000 (the balanced white) and 6500 K
         expectEveryPairOkWithinHalfAPercent(lamps);
-    }
-}
-
-// Not met yet (issue 16 item 3): under a warm lamp with the white balance fixed the paper turns
-// orange, the disc's edge pixels stay red further out and the mask's area grows, so the area
-// methods read 0.5-1.5 % near. Fused with stereo the two disagree and the pair is
-// `inconsistent`, never `ok` at the wrong distance: that is what this gate holds.
-TEST(TheColourFrames, AreNeverOkAtAWrongDistanceUnderAWarmLamp) {
-    const config::Profile p = profile(Profiles::get().c270);
-    auto model = ranging::makeCalibratedModel(p.area, p.stereo, ranging::AreaFit::Pinhole,
-                                              ranging::Methods::All);
-    ASSERT_TRUE(model) << model.error();
-    const auto measured = cli::measureDataset(dataDir("colour"), **model);
-    ASSERT_TRUE(measured) << measured.error();
-    for (std::size_t i = 0; i < measured->rows.size(); ++i) {
-        const cli::Row& r = measured->rows[i];
-        if (r.pair.status != ranging::Status::Ok)
-            continue;
-        ASSERT_TRUE(r.pair.distanceCm && r.actualCm);
-        EXPECT_LE(std::abs(ranging::errorPercent(*r.pair.distanceCm, *r.actualCm)), 0.5)
-            << measured->dataset.rows[i].extra.at("kelvin") << " K at " << *r.actualCm << " cm";
     }
 }
 

@@ -125,6 +125,26 @@ TEST(TheCalibratedModel, SaysWhatTheProfileLacks) {
     EXPECT_NE(model.error().find("no stereo calibration"), std::string::npos);
 }
 
+// The area is ranged from the edge ellipse, which a warm lamp does not move, but not where the
+// sensor clipped the surroundings and so pulled the edge in: then from the blob, facing the rig.
+TEST(APinholeModelWithItsEdgeFit, RangesFromTheEdgeUnlessTheSensorClippedTheSurroundings) {
+    const AreaCalibration areas = test::idealAreas();
+    const AreaPinholeModel model(areas.pinholeLeft.fit, areas.span, "pinhole_left",
+                                 AreaSource::Left, 1e-3,
+                                 TiltCorrection{test::idealRig(), areas.edgeLeft->fit, 1e-3});
+    const cv::Vec3d centre(0, 0, 300), facing(0, 0, 1);
+    vision::Blob left = test::blobOf(centre, facing, 0, 720);
+    const vision::Blob right = test::blobOf(centre, facing, 80, 720);
+    left.area *= 1.1; // a warm lamp: the rim's half-covered pixels pass the red rule
+    const auto fromEdge = model.estimate(left, right).distanceCm;
+    ASSERT_TRUE(fromEdge);
+    EXPECT_NEAR(*fromEdge, 30, 0.01);
+    left.edgeClippedShare = 0.5;
+    const auto fromBlob = model.estimate(left, right).distanceCm;
+    ASSERT_TRUE(fromBlob);
+    EXPECT_NEAR(*fromBlob, 30 / std::sqrt(1.1), 0.01);
+}
+
 // The calibrated model works the pair's tilt out once and hands it to its parts: each method
 // must answer as it does asked on its own, which works the tilt out for itself.
 TEST(TheCalibratedModel, HandsItsPartsThePairsTiltAsTheyWouldWorkItOut) {

@@ -52,6 +52,7 @@ std::string differences(const vision::Detection& fused, const vision::Detection&
         d.points("outline", a.outline, b.outline);
         d.points("edge", a.edge, b.edge);
         d.points("edgeNormals", a.edgeNormals, b.edgeNormals);
+        d.field("edgeClippedShare", a.edgeClippedShare, b.edgeClippedShare);
     }
     return d.str();
 }

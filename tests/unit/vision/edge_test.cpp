@@ -42,6 +42,24 @@ TEST(TheSubpixelEdge, OfADiscIsACircleAboutItsCentreOutsideTheErodedBlob) {
     EXPECT_TRUE(d.blob->round);
 }
 
+// White paper at twice the exposure clips at code 255: its level, halfway to which the edge
+// lies, is then unknown, and the edge says how much of its surroundings was clipped.
+TEST(TheSubpixelEdge, SaysHowMuchOfTheSurroundingsTheSensorClipped) {
+    cv::Mat frame = test::paper();
+    test::drawDisc(frame, {320, 240}, 60, test::kRuby);
+    TargetDetector detector;
+    const Detection unclipped = detector.detect(frame);
+    ASSERT_EQ(unclipped.status, TargetStatus::Ok);
+    EXPECT_EQ(unclipped.blob->edgeClippedShare, 0.0f);
+    cv::Mat bright = frame.clone();
+    cv::rectangle(bright, cv::Rect(0, 0, 320, 480), cv::Scalar::all(255), cv::FILLED);
+    test::drawDisc(bright, {320, 240}, 60, test::kRuby); // the left half of the paper clipped
+    const Detection clipped = detector.detect(bright);
+    ASSERT_EQ(clipped.status, TargetStatus::Ok);
+    EXPECT_GT(clipped.blob->edgeClippedShare, 0.3f);
+    EXPECT_LT(clipped.blob->edgeClippedShare, 0.7f);
+}
+
 TEST(TheSubpixelEdge, IsNotFittedWhenTheSettingsTurnItOff) {
     cv::Mat frame = test::paper();
     test::drawDisc(frame, {320, 240}, 60, test::kRuby);
