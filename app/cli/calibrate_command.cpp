@@ -14,6 +14,7 @@
 #include "app/cli/output.h"
 #include "app/config/profile.h"
 #include "app/ranging/area_cubic_model.h"
+#include "app/ranging/area_pinhole_model.h"
 #include "app/ranging/disc_pose.h"
 
 namespace rangefinder::cli {
@@ -143,6 +144,15 @@ std::string plotScript(const std::string& output, const ranging::AreaCalibration
     return s.str();
 }
 
+// A pair's edge ellipse area for the edge fit: 0 (no edge fit from this set) without an edge or
+// where the sensor clipped the disc's surroundings, which pulls the edge in: a fit of such edges
+// would read every unclipped disc near (docs/method.md 1a).
+double edgeAreaForFit(const vision::Blob& blob) {
+    if (blob.edgeClippedShare > ranging::kMaxClippedShare)
+        return 0;
+    return ranging::edgeArea(blob).value_or(0);
+}
+
 int calibrate(const CalibrateOptions& opt, Streams io) {
     auto settings = loadConfigOption(opt.config);
     if (!settings) {
@@ -156,6 +166,7 @@ int calibrate(const CalibrateOptions& opt, Streams io) {
         return kBadInput;
     }
     std::vector<ranging::AreaSample> samples;
+    std::size_t clipped = 0; // pairs whose edge had clipped surroundings
     for (std::size_t i = 0; i < measured->rows.size(); ++i) {
         const Row& r = measured->rows[i];
         const drivers::DatasetRow& row = measured->dataset.rows[i];
@@ -172,9 +183,15 @@ int calibrate(const CalibrateOptions& opt, Streams io) {
             continue;
         }
         samples.push_back({*r.actualCm, r.pair.left.blob->area, r.pair.right.blob->area,
-                           ranging::edgeArea(*r.pair.left.blob).value_or(0),
-                           ranging::edgeArea(*r.pair.right.blob).value_or(0)});
+                           edgeAreaForFit(*r.pair.left.blob), edgeAreaForFit(*r.pair.right.blob)});
+        clipped += r.pair.left.blob->edgeClippedShare > ranging::kMaxClippedShare ||
+                   r.pair.right.blob->edgeClippedShare > ranging::kMaxClippedShare;
     }
+    if (clipped > 0)
+        io.err << "rangefinder calibrate: " << measured->dataset.manifest.string() << ": in "
+               << clipped << " pairs the sensor clipped the paper around the disc, so the "
+               << "profile gets no edge fit ([area.edge_left], [area.edge_right]) and a tilted "
+               << "disc or a warm lamp is corrected less well: calibrate in less light\n";
     auto fitted = ranging::calibrateAreas(samples, measured->frameSize);
     if (!fitted) {
         io.err << "rangefinder calibrate: " << measured->dataset.manifest.string() << ": "

@@ -2,8 +2,10 @@
 // Issue 16's light gates: the disc from 0.4x to 2.0x the light, under 2700-6500 K, no red thing ok.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -77,6 +79,35 @@ TEST(TheColourFrames, AreOkAndWithinHalfAPercentWithEveryMethodUnderEveryLamp) {
         const auto lamps = byLight("colour", "kelvin", m);
         ASSERT_EQ(lamps.size(), 4u); // 2700, 4000, 5000 (the balanced white) and 6500 K
         expectEveryPairOkWithinHalfAPercent(lamps);
+    }
+}
+
+// Calibrating where the sensor clips the paper around the disc (twice the light): the clipped
+// edge is pulled in, and an edge fit of it would read every unclipped disc near. So the profile
+// gets no edge fit, and calibrate says why; at the calibration's light it gets one.
+TEST(CalibratingInTwiceTheLight, GivesTheProfileNoEdgeFitAndSaysWhy) {
+    for (const auto& [light, clipped] : {std::pair{"2.0", true}, std::pair{"1.0", false}}) {
+        SCOPED_TRACE(light);
+        const test::TempDir dir;
+        std::string manifest = "left,right,actual_cm\n";
+        for (const std::string cm : {"27.5", "32.5", "40.0", "47.5"}) {
+            const std::string stem = std::string(light) + "_" + cm + "cm_";
+            for (const std::string side : {"left.jpg", "right.jpg"})
+                std::filesystem::copy_file(dataDir("exposure") / (stem + side),
+                                           dir / (stem + side));
+            manifest += stem + "left.jpg," + stem + "right.jpg," + cm + "\n";
+        }
+        dir.write("manifest.csv", manifest);
+        const auto r = runCli({"calibrate", "--dataset", dir.path().string(), "--out",
+                               (dir / "p.toml").string(), "--no-plot"});
+        ASSERT_EQ(r.code, 0) << r.err;
+        const config::Profile p = profile(dir / "p.toml");
+        ASSERT_TRUE(p.area);
+        EXPECT_EQ(p.area->edgeLeft.has_value(), !clipped);
+        EXPECT_EQ(p.area->edgeRight.has_value(), !clipped);
+        EXPECT_EQ(r.err.find("the sensor clipped the paper around the disc") != std::string::npos,
+                  clipped)
+            << r.err;
     }
 }
 
