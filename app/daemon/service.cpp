@@ -91,22 +91,27 @@ std::vector<std::string> journalFields(const appliance::Completed& done,
     const ranging::Reading& r = done.reading;
     const double skewMs = core::inMilliseconds(done.largestSkew().value_or(core::Time{0}));
     const long long id = saved ? static_cast<long long>(*saved) : -1;
-    return {"MESSAGE=" + readingMessage(done, saved),
-            format("PRIORITY=%d", saved ? 6 : 4),
-            "RANGEFINDER_EVENT=reading",
-            "RANGEFINDER_STATUS=" + std::string(ranging::toString(r.status)),
-            format("RANGEFINDER_DISTANCE_CM=%.3f", r.distanceCm.value_or(-1)),
-            format("RANGEFINDER_STDDEV_CM=%.4f", r.distance.stddev),
-            format("RANGEFINDER_STDERR_CM=%.4f", r.distance.standardError),
-            format("RANGEFINDER_PAIRS=%zu", r.pairs),
-            format("RANGEFINDER_MEASURED=%zu", r.measured),
-            format("RANGEFINDER_LEFT_AREA=%.1f", r.leftArea.mean),
-            format("RANGEFINDER_RIGHT_AREA=%.1f", r.rightArea.mean),
-            format("RANGEFINDER_LATENCY_MS=%.2f", core::inMilliseconds(done.pressToScreen())),
-            format("RANGEFINDER_SKEW_MS=%.2f", skewMs),
-            "RANGEFINDER_METHOD=" + done.method,
-            format("RANGEFINDER_CONTINUOUS=%d", done.continuous() ? 1 : 0),
-            format("RANGEFINDER_HISTORY_ID=%lld", id)};
+    std::vector<std::string> fields{
+        "MESSAGE=" + readingMessage(done, saved),
+        format("PRIORITY=%d", saved ? 6 : 4),
+        "RANGEFINDER_EVENT=reading",
+        "RANGEFINDER_STATUS=" + std::string(ranging::toString(r.status)),
+        format("RANGEFINDER_DISTANCE_CM=%.3f", r.distanceCm.value_or(-1)),
+        format("RANGEFINDER_STDDEV_CM=%.4f", r.distance.stddev),
+        format("RANGEFINDER_STDERR_CM=%.4f", r.distance.standardError),
+        format("RANGEFINDER_PAIRS=%zu", r.pairs),
+        format("RANGEFINDER_MEASURED=%zu", r.measured),
+        format("RANGEFINDER_LEFT_AREA=%.1f", r.leftArea.mean),
+        format("RANGEFINDER_RIGHT_AREA=%.1f", r.rightArea.mean),
+        format("RANGEFINDER_LATENCY_MS=%.2f", core::inMilliseconds(done.pressToScreen())),
+        format("RANGEFINDER_SKEW_MS=%.2f", skewMs),
+        "RANGEFINDER_METHOD=" + done.method,
+        format("RANGEFINDER_CONTINUOUS=%d", done.continuous() ? 1 : 0),
+        format("RANGEFINDER_HISTORY_ID=%lld", id)};
+    // Only when the model sees the disc's tilt (a profile with intrinsics), as in the history.
+    if (r.tiltDeg.n > 0)
+        fields.push_back(format("RANGEFINDER_TILT_DEG=%.1f", r.tiltDeg.mean));
+    return fields;
 }
 
 namespace {

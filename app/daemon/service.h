@@ -37,7 +37,7 @@ bool stderrIsJournal();
 
 // The journal entry of a reading: MESSAGE plus RANGEFINDER_* fields (status, distance,
 // spread, pairs, areas, latency from the trigger to the LCD, pair skew, method, continuous,
-// history id or -1), each "KEY=value".
+// history id or -1, and the disc's tilt when the reading has one), each "KEY=value".
 std::vector<std::string> journalFields(const appliance::Completed& done,
                                        const appliance::Saved& saved);
 // Its MESSAGE: "reading ok 32.58 cm +-0.02 (s/sqrt(n)) n=10/10 latency 12.3 ms".

@@ -2,6 +2,7 @@
 // Tests of what a reading leaves behind: its journal fields and message, and the two latencies
 // (press -> LCD in the journal, press -> result in the history row).
 #include <algorithm>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include "app/daemon/history_store.h"
 #include "app/daemon/service.h"
 #include "app/ranging/area_cubic_model.h"
+#include "app/ranging/statistics.h"
 #include "tests/unit/support/detections.h"
 #include "tests/unit/support/temp_dir.h"
 
@@ -20,6 +22,7 @@ using test::seen;
 using namespace std::chrono_literals;
 using ::testing::Contains;
 using ::testing::EndsWith;
+using ::testing::Not;
 using ::testing::StartsWith;
 
 // Four pairs of a disc at 32.6 cm, skews 0-3 ms, pressed at 10 s, made 50 ms and shown 120 ms
@@ -61,6 +64,18 @@ TEST(AReadingsJournalEntry, CarriesEveryFieldOfTheReading) {
     EXPECT_THAT(fields, Contains("RANGEFINDER_HISTORY_ID=7"));
     EXPECT_THAT(fields,
                 Contains(StartsWith("MESSAGE=reading ok 32.58 cm +-0.00 (s/sqrt(n)) n=4/4")));
+}
+
+TEST(AReadingsJournalEntry, SaysTheDiscsTiltWhenTheReadingHasOne) {
+    appliance::Completed done = reading();
+    done.reading.tiltDeg = ranging::summarize(std::vector<double>{31.2, 31.4, 31.6, 31.8});
+    EXPECT_THAT(journalFields(done, appliance::Saved(7)), Contains("RANGEFINDER_TILT_DEG=31.5"));
+}
+
+TEST(AReadingsJournalEntry, HasNoTiltWhenTheModelSeesNone) {
+    // The thesis' cubic knows no intrinsics, so it cannot see a tilt.
+    EXPECT_THAT(journalFields(reading(), appliance::Saved(7)),
+                Not(Contains(StartsWith("RANGEFINDER_TILT_DEG="))));
 }
 
 TEST(AReadingsJournalEntry, SaysPressToLcdAsItsLatency) {
