@@ -4,7 +4,8 @@
 # accuracy table and plot, the calibration gates (issue 7), the image loader against OpenCV's,
 # the fused detector against the OpenCV reference on every frame (issue 15), damaged frames
 # against the consistency rule (issue 14), the light gates of issue 16 (light_test) and its
-# tilt gates (tilt_test). The frames themselves live in the folders next to this file.
+# tilt gates, on tilt and mixed (tilt_test). The frames themselves live in the folders next to
+# this file.
 set(data_libs rangefinder_cli rangefinder_render rangefinder_test_support opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 foreach(unit datasets experiments negatives renderer report calibration codecs consistency
         light tilt)

@@ -15,7 +15,8 @@ namespace {
 const std::vector<std::string> kDatasets{"sample",       "exp1",       "exp2",        "exp3",
                                          "exp4",         "exp5",       "negatives",   "calib",
                                          "calib_mixed",  "chess_c270", "chess_mixed", "stereo_c270",
-                                         "stereo_mixed", "board",      "tilt"};
+                                         "stereo_mixed", "board",      "tilt",        "exposure",
+                                         "colour",       "red_things", "mixed"};
 
 std::string slurp(const std::filesystem::path& p) {
     std::ifstream in(p);
@@ -67,7 +68,8 @@ TEST(TheRecordedDatasets, FitInThirtyMegabytes) {
 
 TEST(TheCalibrationSets, ShareNoDistanceWithTheScoredSets) {
     std::set<double> scored;
-    for (const char* name : {"exp1", "exp2", "exp3", "exp4", "exp5", "tilt"})
+    for (const char* name :
+         {"exp1", "exp2", "exp3", "exp4", "exp5", "tilt", "exposure", "colour", "mixed"})
         scored.merge(distancesOf(name));
     for (const char* name : {"calib", "calib_mixed"}) {
         const std::set<double> calib = distancesOf(name);

@@ -3,8 +3,8 @@
 # Regenerates the recorded-frame datasets in tests/data/ with the stereo scene renderer.
 # Usage: tests/tools/make_datasets.sh [NAME...]   (default: all of them; BUILD_DIR=build)
 # Names: sample exp1 exp2 exp3 exp4 exp5 negatives calib calib_mixed chess (chess_c270 and
-# chess_mixed) stereo (stereo_c270 and stereo_mixed) board exposure colour red_things tilt.
-# Same script, same bytes.
+# chess_mixed) stereo (stereo_c270 and stereo_mixed) board exposure colour red_things tilt
+# mixed. Same script, same bytes.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${BUILD_DIR:-build}
@@ -443,6 +443,82 @@ then \`rangefinder calibrate-stereo --dataset tests/data/chess_c270 --board 9x6 
 EOF
 }
 
+# The mixed set (issue 16): the disc turned about both axes at once, either way, under the light
+# of exposure and colour; one line per pair: ACTUAL_CM|YAW,PITCH|LIGHT|KELVIN. The first 20 under
+# 5000-6500 K (the lamps the area methods are good under), the last 6 under warm lamps.
+mixed_rows="25.0|-30,20|1.0|5000
+27.5|25,-25|0.7|6500
+30.0|-40,0|1.4|5000
+32.5|0,-35|0.5|6500
+35.0|35,30|2.0|5000
+37.5|-20,-20|0.4|5000
+40.0|30,-15|1.0|6500
+42.5|-15,30|1.4|6500
+45.0|-45,0|0.7|5000
+47.5|20,25|2.0|6500
+50.0|-25,-30|0.5|5000
+25.0|40,-10|0.4|6500
+30.0|-10,-40|2.0|5000
+35.0|-35,-25|1.4|6500
+40.0|15,35|0.4|6500
+45.0|0,40|1.0|5000
+50.0|30,-30|2.0|6500
+27.5|-30,-30|1.0|5000
+32.5|20,-40|0.5|6500
+47.5|-40,20|0.7|5000
+30.0|-30,20|1.0|2700
+40.0|25,-25|1.0|2700
+47.5|0,-35|0.7|2700
+27.5|35,0|1.4|4000
+35.0|-20,-30|1.0|4000
+45.0|30,30|0.5|4000"
+
+make_mixed() {
+    local name=mixed seed=9800 z t light kelvin stem
+    begin "$name" "left,right,actual_cm,seed,tilt_deg,light,kelvin"
+    while IFS='|' read -r z t light kelvin; do
+        stem="${z}cm_yaw${t%,*}_pitch${t#*,}_${light}x_${kelvin}K"
+        # shellcheck disable=SC2086
+        "$render" --left "$data/$name/${stem}_left.jpg" --right "$data/$name/${stem}_right.jpg" \
+            --target-cm "$z" "--target-tilt-deg=$t" --light "$light" --light-kelvin "$kelvin" \
+            --seed "$seed" $jitter
+        echo "${stem}_left.jpg,${stem}_right.jpg,$z,$seed,${t/,//},$light,$kelvin" \
+            >>"$data/$name/manifest.csv"
+        seed=$((seed + 1))
+    done <<<"$mixed_rows"
+    local first l r s
+    first=$(sed -n 2p "$data/$name/manifest.csv")
+    IFS=, read -r l r z s t light kelvin <<<"$first"
+    cat >"$data/$name/README.md" <<EOF
+# mixed: the disc turned about both axes at once, in other light (issue 16)
+
+Two C270-like cameras 80 mm apart (the rig of calib and chess_c270), the 82 mm disc on the rig's
+centre line at 25-50 cm, turned about the vertical (yaw) and the horizontal (pitch) axis at once
+and either way (yaw/pitch -30/20, 25/-25, -40/0, 0/-35, 35/30 ...; at most 45 degrees in all),
+under 0.4-2.0 times calib's light and lamps of 5000 and 6500 K (20 pairs), and under warm lamps
+of 2700 and 4000 K (6 pairs), the white balance fixed at 5000 K as in colour. One capture each,
+with the jitter of the other sets. In manifest.csv \`tilt_deg\` is YAW/PITCH, \`light\` the light
+level and \`kelvin\` the lamp. Calibrated only on calib and chess_c270; \`tests/data/tilt_test.cpp\`
+holds the gates.
+
+Made by \`tests/tools/make_datasets.sh mixed\` with the stereo scene renderer
+(\`tests/tools/render_stereo/\`, built as \`build/tests/tools/render_stereo/render_stereo_scene\`).
+Each row of \`manifest.csv\` is one run, with ACTUAL_CM, SEED, YAW/PITCH, LIGHT and KELVIN from
+the row:
+
+    render_stereo_scene --left LEFT --right RIGHT --target-cm ACTUAL_CM --target-tilt-deg=YAW,PITCH \\
+        --light LIGHT --light-kelvin KELVIN --seed SEED $jitter
+
+The first row, exactly:
+
+    render_stereo_scene --left $l --right $r --target-cm $z --target-tilt-deg=${t/\//,} --light $light --light-kelvin $kelvin --seed $s $jitter
+
+Measure it (the profile: \`rangefinder calibrate --dataset tests/data/calib --out c270.toml\`,
+then \`rangefinder calibrate-stereo --dataset tests/data/chess_c270 --board 9x6 --square-mm 25
+--out c270.toml\`): \`rangefinder measure --dataset tests/data/mixed --profile c270.toml --json\`.
+EOF
+}
+
 make_negatives() {
     # One pair per case; `expect` is the status word the pipeline must answer with.
     local name=negatives seed=8000
@@ -599,11 +675,11 @@ Measure it: \`rangefinder measure --dataset tests/data/$name --json\`." >>"$data
 }
 
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(sample exp1 exp2 exp3 exp4 exp5 negatives calib chess stereo board exposure colour red_things tilt)
+[ ${#names[@]} -gt 0 ] || names=(sample exp1 exp2 exp3 exp4 exp5 negatives calib chess stereo board exposure colour red_things tilt mixed)
 for n in "${names[@]}"; do
     case $n in
     sample | exp1 | exp2 | exp3 | exp4 | exp5 | negatives | calib | chess | stereo | board | tilt) "make_$n" ;;
-    exposure | colour | red_things) "make_$n" ;;
+    exposure | colour | red_things | mixed) "make_$n" ;;
     calib_mixed) make_calib ;;
     chess_c270 | chess_mixed) make_chess ;;
     stereo_c270 | stereo_mixed) make_stereo ;;
