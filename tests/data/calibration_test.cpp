@@ -57,7 +57,7 @@ Errors errorsOf(const std::string& dataset, const std::filesystem::path& profile
 }
 
 TEST(Exp2AfterCalibrate, IsWithinHalfAPercentOverTwentyFiveToFiftyCentimetres) {
-    const Errors e = errorsOf("exp2", Profiles::get().c270, ranging::Methods::Area);
+    const Errors e = errorsOf("exp2", Profiles::c270(), ranging::Methods::Area);
     EXPECT_EQ(e.measured, e.pairs);
     EXPECT_EQ(e.pairs, 66u);
     EXPECT_LE(e.tableMaxPct, 0.5);
@@ -65,7 +65,7 @@ TEST(Exp2AfterCalibrate, IsWithinHalfAPercentOverTwentyFiveToFiftyCentimetres) {
 }
 
 TEST(Exp3AfterCalibrate, IsWithinOnePercentWithTwoDifferentCameras) {
-    const Errors e = errorsOf("exp3", Profiles::get().mixed, ranging::Methods::Area);
+    const Errors e = errorsOf("exp3", Profiles::mixed(), ranging::Methods::Area);
     EXPECT_EQ(e.measured, e.pairs);
     EXPECT_EQ(e.pairs, 66u);
     EXPECT_LE(e.tableMaxPct, 1.0);
@@ -73,7 +73,7 @@ TEST(Exp3AfterCalibrate, IsWithinOnePercentWithTwoDifferentCameras) {
 }
 
 TEST(Exp5AfterCalibrate, IsWithinOnePercentWithTwoDifferentKnockedCameras) {
-    const Errors e = errorsOf("exp5", Profiles::get().mixed, ranging::Methods::Area);
+    const Errors e = errorsOf("exp5", Profiles::mixed(), ranging::Methods::Area);
     EXPECT_EQ(e.measured, e.pairs);
     EXPECT_EQ(e.pairs, 24u);
     EXPECT_LE(e.tableMaxPct, 1.0);
@@ -97,11 +97,11 @@ void expectRecovered(const std::filesystem::path& path, double leftFx, double ri
 }
 
 TEST(CalibrateStereoOnIdenticalCameras, RecoversTheBaselineAndFocalLengths) {
-    expectRecovered(Profiles::get().c270, 562, 562);
+    expectRecovered(Profiles::c270(), 562, 562);
 }
 
 TEST(CalibrateStereoOnDifferentCameras, RecoversTheBaselineAndFocalLengths) {
-    expectRecovered(Profiles::get().mixed, 735, 562);
+    expectRecovered(Profiles::mixed(), 735, 562);
 }
 
 void expectStereoAccuracy(const std::string& dataset, const std::filesystem::path& profilePath) {
@@ -116,11 +116,11 @@ void expectStereoAccuracy(const std::string& dataset, const std::filesystem::pat
 }
 
 TEST(StereoOnIdenticalCameras, IsWithinOnePercentTo100AndTwoPercentTo200Centimetres) {
-    expectStereoAccuracy("stereo_c270", Profiles::get().c270);
+    expectStereoAccuracy("stereo_c270", Profiles::c270());
 }
 
 TEST(StereoOnDifferentCameras, IsWithinOnePercentTo100AndTwoPercentTo200Centimetres) {
-    expectStereoAccuracy("stereo_mixed", Profiles::get().mixed);
+    expectStereoAccuracy("stereo_mixed", Profiles::mixed());
 }
 
 // What the consistency rule made of every pair of `dataset` under a profile's `methods`.
@@ -160,7 +160,7 @@ Verdicts verdictsOf(const std::string& dataset, const std::filesystem::path& pro
 // and said ok. Now no pair of them is ok at a wrong distance.
 TEST(AProfileFromAnotherRig, IsNeverOkAtAWrongDistance) {
     for (const char* dataset : {"exp3", "exp5"}) {
-        const Verdicts v = verdictsOf(dataset, Profiles::get().c270, ranging::Methods::All, 1.0);
+        const Verdicts v = verdictsOf(dataset, Profiles::c270(), ranging::Methods::All, 1.0);
         EXPECT_GT(v.pairs, 0u);
         EXPECT_EQ(v.okOff, 0u) << dataset;
         EXPECT_GT(v.inconsistent, v.pairs / 2) << dataset;
@@ -171,7 +171,7 @@ TEST(AProfileFromAnotherRig, IsNeverOkAtAWrongDistance) {
 // the rule.
 TEST(TheRigsOwnProfiles, NeverTripTheConsistencyRule) {
     for (const auto& [dataset, profilePath] :
-         {std::pair{"exp2", Profiles::get().c270}, std::pair{"exp5", Profiles::get().mixed}}) {
+         {std::pair{"exp2", Profiles::c270()}, std::pair{"exp5", Profiles::mixed()}}) {
         const Verdicts v = verdictsOf(dataset, profilePath, ranging::Methods::All, 1.0);
         EXPECT_GT(v.pairs, 0u);
         EXPECT_EQ(v.inconsistent, 0u) << dataset;
@@ -186,10 +186,9 @@ TEST(TheRigsOwnProfiles, NeverTripTheConsistencyRule) {
 // both area methods read 27-31 cm. Such pairs are inconsistent, never ok at a wrong distance.
 TEST(AllMethodsTogether, AreNeverOkAtAWrongDistance) {
     for (const auto& [dataset, profilePath, offPct] :
-         {std::tuple{"exp3", Profiles::get().mixed, 1.0},
-          std::tuple{"exp4", Profiles::get().c270, 1.0},
-          std::tuple{"stereo_c270", Profiles::get().c270, 2.0},
-          std::tuple{"stereo_mixed", Profiles::get().mixed, 2.0}}) {
+         {std::tuple{"exp3", Profiles::mixed(), 1.0}, std::tuple{"exp4", Profiles::c270(), 1.0},
+          std::tuple{"stereo_c270", Profiles::c270(), 2.0},
+          std::tuple{"stereo_mixed", Profiles::mixed(), 2.0}}) {
         const Verdicts v = verdictsOf(dataset, profilePath, ranging::Methods::All, offPct);
         EXPECT_GT(v.pairs, 0u);
         EXPECT_EQ(v.okOff, 0u) << dataset;
@@ -199,7 +198,7 @@ TEST(AllMethodsTogether, AreNeverOkAtAWrongDistance) {
 // The robot paper's Table I case. The thesis' three erosions take a 9 px tall board at 6 m
 // away entirely (and so measure nothing there); one leaves it, and is what this test uses.
 TEST(TheBoardAtTwoToSixMetres, MeasuresItsWidthWithinOnePointFivePercent) {
-    const config::Profile p = profile(Profiles::get().c270);
+    const config::Profile p = profile(Profiles::c270());
     auto model = ranging::makeCalibratedModel(p.area, p.stereo, ranging::AreaFit::Pinhole,
                                               ranging::Methods::Stereo);
     ASSERT_TRUE(model) << model.error();

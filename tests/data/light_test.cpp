@@ -27,7 +27,7 @@ const char* nameOf(ranging::Methods m) {
 // the manifest's `column`.
 std::map<std::string, Light> byLight(const std::string& dataset, const std::string& column,
                                      ranging::Methods methods) {
-    const config::Profile p = profile(Profiles::get().c270);
+    const config::Profile p = profile(Profiles::c270());
     auto model = ranging::makeCalibratedModel(p.area, p.stereo, ranging::AreaFit::Pinhole, methods);
     EXPECT_TRUE(model) << (model ? "" : model.error());
     auto measured = model ? cli::measureDataset(dataDir(dataset), **model)
@@ -88,7 +88,7 @@ TEST(TheColourFrames, AreOkAndWithinHalfAPercentWithEveryMethodUnderColdLight) {
 // methods read 0.5-1.5 % near. Fused with stereo the two disagree and the pair is
 // `inconsistent`, never `ok` at the wrong distance: that is what this gate holds.
 TEST(TheColourFrames, AreNeverOkAtAWrongDistanceUnderAWarmLamp) {
-    const config::Profile p = profile(Profiles::get().c270);
+    const config::Profile p = profile(Profiles::c270());
     auto model = ranging::makeCalibratedModel(p.area, p.stereo, ranging::AreaFit::Pinhole,
                                               ranging::Methods::All);
     ASSERT_TRUE(model) << model.error();

@@ -36,7 +36,7 @@ struct TiltRow {
 std::vector<TiltRow> measureTilted(const std::string& dataset, ranging::Methods methods,
                                    bool stereo = true,
                                    double maxTiltDeg = ranging::kDefaultMaxTiltDeg) {
-    const config::Profile p = profile(Profiles::get().c270);
+    const config::Profile p = profile(Profiles::c270());
     auto model = ranging::makeCalibratedModel(p.area, stereo ? p.stereo : std::nullopt,
                                               ranging::AreaFit::Pinhole, methods, {}, maxTiltDeg);
     EXPECT_TRUE(model) << (model ? "" : model.error());
