@@ -29,7 +29,7 @@ const char* nameOf(ranging::Methods m) {
 // the manifest's `column`.
 std::map<std::string, Light> byLight(const std::string& dataset, const std::string& column,
                                      ranging::Methods methods) {
-    const config::Profile p = profile(Profiles::get().c270);
+    const config::Profile p = profile(Profiles::c270());
     auto model = ranging::makeCalibratedModel(p.area, p.stereo, ranging::AreaFit::Pinhole, methods);
     EXPECT_TRUE(model) << (model ? "" : model.error());
     auto measured = model ? cli::measureDataset(dataDir(dataset), **model)
