@@ -46,12 +46,20 @@ Estimate AreaPinholeModel::estimateWithTilt(const vision::Blob& left, const visi
             Estimate::single(name_, fit_.distanceFor(areaOf(source_, left, right)),
                              relativeUncertainty_, span_, tiltTerm(source_, left, right)));
     const vision::Blob& blob = source_ == AreaSource::Left ? left : right;
-    // The edge ellipse's area through the edge fit, else the blob's (both corrected for the tilt).
-    const bool edgeTrusted = tilt_->edgeFit && blob.edgeClippedShare <= kMaxClippedShare;
-    const std::optional<double> edge = edgeTrusted ? edgeArea(blob) : std::nullopt;
-    const std::optional<double> d = edge ? tilt_->edgeFit->distanceFor(*edge, view->radiusScale)
-                                         : fit_.distanceFor(blob.area, view->radiusScale);
-    const double sigma = edge ? tilt_->edgeRelativeUncertainty : relativeUncertainty_;
+    std::optional<double> d = fit_.distanceFor(blob.area, view->radiusScale);
+    // The edge fit's weight: all of it, or with clipped surroundings from kEdgeFromDeg to
+    // kEdgeFullDeg.
+    const double w =
+        blob.edgeClippedShare <= kMaxClippedShare
+            ? 1.0
+            : std::clamp((view->tiltDeg - kEdgeFromDeg) / (kEdgeFullDeg - kEdgeFromDeg), 0.0, 1.0);
+    const std::optional<double> edge = tilt_->edgeFit && w > 0 ? edgeArea(blob) : std::nullopt;
+    const std::optional<double> de =
+        edge ? tilt_->edgeFit->distanceFor(*edge, view->radiusScale) : std::nullopt;
+    if (d && de)
+        d = (1 - w) * *d + w * *de;
+    const double sigma = de ? (1 - w) * relativeUncertainty_ + w * tilt_->edgeRelativeUncertainty
+                            : relativeUncertainty_;
     Estimate e = Estimate::single(name_, d, sigma, span_, kTiltResidual);
     e.tiltDeg = view->tiltDeg;
     return withCameraDistance(std::move(e));

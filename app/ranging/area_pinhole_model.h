@@ -31,12 +31,14 @@ inline constexpr double kTiltResidual = 0.002;
 
 // The distance comes from the edge ellipse's area, which no lamp's colour moves: under a warm
 // lamp the paper turns orange and the pixels the disc's rim half covers pass the red rule, so
-// the blob area grows (1.2 % near at 2700 K, tests/data/colour); and a turned disc catches less
-// light, so the threshold takes more off its blob (0.7 % far at 45 degrees, tests/data/tilt).
-// But where the sensor clipped more than kMaxClippedShare of the surroundings (white paper at
-// twice the exposure) the edge is pulled in (0.9 % far at 2.0x, tests/data/exposure, tilted
-// 0.6-0.9 %, tests/data/mixed): there the blob area is ranged (0.24 %; tilted 0.3-0.8 %).
+// the blob area grows (1.2 % near at 2700 K, tests/data/colour). But where the sensor clipped
+// more than kMaxClippedShare of the surroundings (white paper at twice the exposure) the edge
+// is pulled in (0.9 % far at 2.0x, tests/data/exposure): then between these tilts (degrees) the
+// distance goes over from the blob area's (a disc near facing the rig) to the edge's (a turned
+// one, whose blob area loses more to the threshold as it catches less light: 1.5 % far at 45).
 inline constexpr double kMaxClippedShare = 0.1;
+inline constexpr double kEdgeFromDeg = 5;
+inline constexpr double kEdgeFullDeg = 15;
 
 // What an area model needs to see the disc's tilt: the rig's calibration (the cameras'
 // intrinsics) and, when the profile has it, the camera's pinhole fit of its edge's ellipse area.
