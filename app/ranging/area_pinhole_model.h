@@ -35,7 +35,8 @@ inline constexpr double kTiltResidual = 0.002;
 // more than kMaxClippedShare of the surroundings (white paper at twice the exposure) the edge
 // is pulled in (0.9 % far at 2.0x, tests/data/exposure): then between these tilts (degrees) the
 // distance goes over from the blob area's (a disc near facing the rig) to the edge's (a turned
-// one, whose blob area loses more to the threshold as it catches less light: 1.5 % far at 45).
+// one, whose blob area loses more to the threshold as it catches less light: 0.7 % far at 45,
+// tests/data/tilt, and 0.55 % at 1.4x where only the blue clipped, tests/data/mixed).
 inline constexpr double kMaxClippedShare = 0.1;
 inline constexpr double kEdgeFromDeg = 5;
 inline constexpr double kEdgeFullDeg = 15;

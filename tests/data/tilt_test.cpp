@@ -184,23 +184,16 @@ TEST(AreaMethodsWithoutIntrinsics, DoNotSeeTheTilt) {
 }
 
 // The mixed set (issue 16 item 4): both axes at once and either way, 0.4-2.0x the light, lamps
-// of 2700-6500 K. Its pairs from kStrictFromKelvin up and at most kStrictUpToLight are held to
-// the tilt set's gates: every pair `ok`, fused and each area method within 0.5 %, the tilt
-// within 2 degrees. Not met yet, so held to less:
-// - under warm lamps (2700, 4000 K) the colour set's line, never `ok` more than 0.5 % off (the
-//   area methods read up to 1.2 % near there facing the rig, light_test). When the warm-lamp
-//   bias is fixed, lower kStrictFromKelvin to 2700: every pair `ok` within 0.5 %.
-// - tilted 30 degrees or more at 2.0x the light (the paper clips) the area methods read up to
-//   0.9 % far and the fused pair says `ok` up to 0.8 % off; held within 1 % (stereo within
-//   0.5 %). When fixed, raise kStrictUpToLight to 2.0.
-constexpr double kStrictFromKelvin = 5000;
+// of 2700-6500 K. Its pairs up to kStrictUpToLight, under every lamp, are held to the tilt
+// set's gates: every pair `ok`, fused and each area method within 0.5 %, the tilt within 2
+// degrees. Not met yet, so held to less: tilted 20 degrees or more at 2.0x the light the paper
+// clips, which pulls the edge in (area_pinhole_model.h), and the area methods read up to 0.9 %
+// far; held within 1 % (stereo within 0.5 %). When fixed, raise kStrictUpToLight to 2.0.
 constexpr double kStrictUpToLight = 1.4;
 
-enum class Lighting { Gated, Warm, Bright };
+enum class Lighting { Gated, Bright };
 
 Lighting lightingOf(const TiltRow& r) {
-    if (r.kelvin < kStrictFromKelvin)
-        return Lighting::Warm;
     return r.light > kStrictUpToLight ? Lighting::Bright : Lighting::Gated;
 }
 
@@ -249,9 +242,8 @@ TEST(TheMixedSet, TurnsTheDiscAboutBothAxesAtOnceEitherWayInEveryLight) {
     EXPECT_GE(negativePitch, 8u);
     EXPECT_EQ(lamps, (std::map<double, std::size_t>{{2700, 3}, {4000, 3}, {5000, 10}, {6500, 10}}));
     EXPECT_EQ(lights.size(), 6u); // 0.4, 0.5, 0.7, 1.0, 1.4, 2.0
-    for (const auto& [name, lighting] :
-         {std::pair{"gated", Lighting::Gated}, std::pair{"bright (not met yet)", Lighting::Bright},
-          std::pair{"warm (not met yet)", Lighting::Warm}}) {
+    for (const auto& [name, lighting] : {std::pair{"gated", Lighting::Gated},
+                                         std::pair{"bright (not met yet)", Lighting::Bright}}) {
         std::vector<TiltRow> group;
         std::copy_if(rows.begin(), rows.end(), std::back_inserter(group),
                      [wanted = lighting](const TiltRow& r) { return lightingOf(r) == wanted; });
@@ -262,7 +254,7 @@ TEST(TheMixedSet, TurnsTheDiscAboutBothAxesAtOnceEitherWayInEveryLight) {
 // One test, not two: each test process calibrates the profile again (about 5 s).
 TEST(TheMixedSetInTheGatedLight, IsOkWithAreaAndFusedWithinHalfAPercentAndItsTilt) {
     const std::vector<TiltRow> rows = mixedRows(ranging::Methods::All, Lighting::Gated);
-    EXPECT_GE(rows.size(), 16u);
+    EXPECT_EQ(rows.size(), 22u); // 16 at 5000-6500 K, 6 under warm lamps (2700, 4000 K)
     EXPECT_LE(expectEveryPairOk(rows), 0.5);
     expectTiltWithinTwoDegrees(rows);
     // Each area method's own distance (as with --methods area). Outside the calibrated span
@@ -275,19 +267,6 @@ TEST(TheMixedSetInTheGatedLight, IsOkWithAreaAndFusedWithinHalfAPercentAndItsTil
         EXPECT_LE(worst, 0.5) << method;
         EXPECT_LE(worstOf(rows, method).first, 1.0) << method;
     }
-}
-
-TEST(TheMixedSetUnderWarmLamps, IsNeverOkMoreThanHalfAPercentOff) {
-    std::size_t ok = 0;
-    for (const TiltRow& r : mixedRows(ranging::Methods::All, Lighting::Warm)) {
-        if (r.pair.status != ranging::Status::Ok)
-            continue;
-        ++ok;
-        ASSERT_TRUE(r.pair.distanceCm);
-        EXPECT_LE(errorPct(*r.pair.distanceCm, r.actualCm), 0.5)
-            << r.kelvin << " K at " << r.actualCm << " cm " << r.yawDeg << "/" << r.pitchDeg;
-    }
-    std::cout << "mixed under warm lamps: " << ok << " ok\n";
 }
 
 // Not met yet (see kStrictUpToLight): stereo is right, the area methods read far.
