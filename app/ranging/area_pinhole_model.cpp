@@ -59,9 +59,9 @@ Estimate AreaPinholeModel::estimateWithTilt(const vision::Blob& left, const visi
     if (d && de)
         d = (1 - w) * *d + w * *de;
     const double clipped = blob.edgeClippedShare > kMaxClippedShare ? kClippedEdgeUncertainty : 0;
-    const double sigma =
-        de ? (1 - w) * relativeUncertainty_ + w * std::hypot(tilt_->edgeRelativeUncertainty, clipped)
-           : relativeUncertainty_;
+    const double sigma = de ? (1 - w) * relativeUncertainty_ +
+                                  w * std::hypot(tilt_->edgeRelativeUncertainty, clipped)
+                            : relativeUncertainty_;
     Estimate e = Estimate::single(name_, d, sigma, span_, kTiltResidual);
     e.tiltDeg = view->tiltDeg;
     return withCameraDistance(std::move(e));

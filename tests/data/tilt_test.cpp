@@ -187,8 +187,9 @@ TEST(AreaMethodsWithoutIntrinsics, DoNotSeeTheTilt) {
 // of 2700-6500 K. Its pairs up to kStrictUpToLight, under every lamp, are held to the tilt
 // set's gates: every pair `ok`, fused and each area method within 0.5 %, the tilt within 2
 // degrees. Not met yet, so held to less: tilted 20 degrees or more at 2.0x the light the paper
-// clips, which pulls the edge in (area_pinhole_model.h), and the area methods read up to 0.9 %
-// far; held within 1 % (stereo within 0.5 %). When fixed, raise kStrictUpToLight to 2.0.
+// clips, which pulls the edge in (area_pinhole_model.h), and the area methods alone read up to
+// 0.9 % far; held within 1 %. Fused, which then leans on stereo (kClippedEdgeUncertainty), is
+// held to 0.5 %. When the area methods are fixed, raise kStrictUpToLight to 2.0.
 constexpr double kStrictUpToLight = 1.4;
 
 enum class Lighting { Gated, Bright };
@@ -269,11 +270,14 @@ TEST(TheMixedSetInTheGatedLight, IsOkWithAreaAndFusedWithinHalfAPercentAndItsTil
     }
 }
 
-// Not met yet (see kStrictUpToLight): stereo is right, the area methods read far.
-TEST(TheMixedSetInBrightLight, IsOkWithinOnePercentAndStereoWithinHalfAPercent) {
+// Fused and stereo are within the gate; the area methods alone are not yet (kStrictUpToLight).
+TEST(TheMixedSetInBrightLight, IsOkFusedWithinHalfAPercentAndTheAreaMethodsWithinOne) {
     const std::vector<TiltRow> rows = mixedRows(ranging::Methods::All, Lighting::Bright);
-    EXPECT_LE(expectEveryPairOk(rows), 1.0);
+    EXPECT_EQ(rows.size(), 4u);
+    EXPECT_LE(expectEveryPairOk(rows), 0.5);
     EXPECT_LE(worstOf(rows, "stereo").first, 0.5);
+    for (const char* method : {"pinhole_left", "pinhole_right"})
+        EXPECT_LE(worstOf(rows, method).first, 1.0) << method;
     expectTiltWithinTwoDegrees(rows);
 }
 
