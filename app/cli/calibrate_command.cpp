@@ -148,9 +148,7 @@ std::string plotScript(const std::string& output, const ranging::AreaCalibration
 // where the sensor clipped the disc's surroundings, which pulls the edge in: a fit of such edges
 // would read every unclipped disc near (docs/method.md 1a).
 double edgeAreaForFit(const vision::Blob& blob) {
-    if (blob.edgeClippedShare > ranging::kMaxClippedShare)
-        return 0;
-    return ranging::edgeArea(blob).value_or(0);
+    return ranging::edgeClipped(blob) ? 0 : ranging::edgeArea(blob).value_or(0);
 }
 
 int calibrate(const CalibrateOptions& opt, Streams io) {
@@ -184,8 +182,8 @@ int calibrate(const CalibrateOptions& opt, Streams io) {
         }
         samples.push_back({*r.actualCm, r.pair.left.blob->area, r.pair.right.blob->area,
                            edgeAreaForFit(*r.pair.left.blob), edgeAreaForFit(*r.pair.right.blob)});
-        clipped += r.pair.left.blob->edgeClippedShare > ranging::kMaxClippedShare ||
-                   r.pair.right.blob->edgeClippedShare > ranging::kMaxClippedShare;
+        clipped +=
+            ranging::edgeClipped(*r.pair.left.blob) || ranging::edgeClipped(*r.pair.right.blob);
     }
     if (clipped > 0)
         io.err << "rangefinder calibrate: " << measured->dataset.manifest.string() << ": in "

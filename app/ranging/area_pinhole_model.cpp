@@ -50,7 +50,7 @@ Estimate AreaPinholeModel::estimateWithTilt(const vision::Blob& left, const visi
     // The edge fit's weight: all of it, or with clipped surroundings from kEdgeFromDeg to
     // kEdgeFullDeg.
     const double w =
-        blob.edgeClippedShare <= kMaxClippedShare
+        !edgeClipped(blob)
             ? 1.0
             : std::clamp((view->tiltDeg - kEdgeFromDeg) / (kEdgeFullDeg - kEdgeFromDeg), 0.0, 1.0);
     const std::optional<double> edge = tilt_->edgeFit && w > 0 ? edgeArea(blob) : std::nullopt;
@@ -58,7 +58,7 @@ Estimate AreaPinholeModel::estimateWithTilt(const vision::Blob& left, const visi
         edge ? tilt_->edgeFit->distanceFor(*edge, view->radiusScale) : std::nullopt;
     if (d && de)
         d = (1 - w) * *d + w * *de;
-    const double clipped = blob.edgeClippedShare > kMaxClippedShare ? kClippedEdgeUncertainty : 0;
+    const double clipped = edgeClipped(blob) ? kClippedEdgeUncertainty : 0;
     const double sigma = de ? (1 - w) * relativeUncertainty_ +
                                   w * std::hypot(tilt_->edgeRelativeUncertainty, clipped)
                             : relativeUncertainty_;

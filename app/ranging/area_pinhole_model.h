@@ -38,6 +38,10 @@ inline constexpr double kTiltResidual = 0.002;
 // one, whose blob area loses more to the threshold as it catches less light: 0.7 % far at 45,
 // tests/data/tilt, and 0.55 % at 1.4x where only the blue clipped, tests/data/mixed).
 inline constexpr double kMaxClippedShare = 0.1;
+// The sensor clipped more than kMaxClippedShare of the surroundings of the blob's edge.
+inline bool edgeClipped(const vision::Blob& blob) {
+    return blob.edgeClippedShare > kMaxClippedShare;
+}
 // What a clipped edge may read wrong, as a fraction of the distance (0.4-0.9 % far at 2.0x,
 // tests/data/exposure and tests/data/mixed): added to the edge fit's uncertainty, in quadrature
 // and by the edge's weight, so the fusion leans on stereo there.
