@@ -18,6 +18,13 @@ link_libraries(rangefinder_test_tree) # every target below
 # tests cannot carry a list of them). `ctest -L unit` runs them with the others, `-L threads`
 # only them; the test command builds just this target with ThreadSanitizer.
 add_custom_target(rangefinder_threaded_tests)
+# Every program a `unit`-labelled test runs: the sanitizer build of the test command builds this
+# target alone, not the data, system and benchmark tools (rangefinder_unit_needs below adds the
+# programs of the unit tests that are not GoogleTest binaries).
+add_custom_target(rangefinder_unit_tests)
+function(rangefinder_unit_needs)
+    add_dependencies(rangefinder_unit_tests ${ARGN})
+endfunction()
 
 # rangefinder_add_gtest(<name> SOURCES ... [LIBS ...] [LABELS ...])
 # One GoogleTest binary; every TEST in it becomes a ctest entry carrying LABELS (default unit).
@@ -35,6 +42,9 @@ function(rangefinder_add_gtest name)
         PROPERTIES LABELS "${arg_LABELS}")
     if(arg_LABELS STREQUAL "unit_threads")
         add_dependencies(rangefinder_threaded_tests ${name})
+    endif()
+    if(arg_LABELS MATCHES "(^|;)unit(_threads)?(;|$)")
+        rangefinder_unit_needs(${name})
     endif()
 endfunction()
 

@@ -12,6 +12,7 @@ target_link_libraries(kill_loop PRIVATE rangefinder_kill_loop CLI11::CLI11)
 
 add_executable(history_append_loop history_append_loop.cpp)
 target_link_libraries(history_append_loop PRIVATE rangefinder_history)
+rangefinder_unit_needs(kill_loop history_append_loop)
 
 # 40 kills after 0-200 ms each: about 5 s. The seed is new each run and printed.
 set(kill_db ${CMAKE_CURRENT_BINARY_DIR}/kill_loop.db)

@@ -23,6 +23,7 @@ foreach(harness settings profile manifest image mjpeg control_socket history_tim
         add_test(NAME fuzz_corpus_${harness}
                  COMMAND fuzz_${harness} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${harness})
         set_tests_properties(fuzz_corpus_${harness} PROPERTIES LABELS unit)
+        rangefinder_unit_needs(fuzz_${harness})
     endif()
     target_link_libraries(fuzz_${harness} PRIVATE ${${harness}_libs})
     add_dependencies(rangefinder_fuzzers fuzz_${harness})

@@ -102,18 +102,25 @@ pkg_chroot() {
     exec {PKG_CHROOT_LOCK}>"$dir.lock"
     flock -x "$PKG_CHROOT_LOCK"
     if [ ! -f "$dir/.complete" ]; then
-        pkg_log "making the $arch build chroot $dir (mmdebstrap, about 11 minutes)"
+        pkg_log "making the $arch build chroot $dir (mmdebstrap)"
         rm -rf "$dir.tmp"
         local started=$SECONDS deps
         deps=$(mktemp -d)
         mkdir "$deps/debian"
         pkg_build_depends "$src" >"$deps/debian/control"
+        # eatmydata (its hooks after ours, so the build-dep install runs under it too) and no
+        # documentation, manuals or translations: dpkg's fsyncs and unpacking were most of the
+        # chroot's minutes, and a build chroot needs neither.
         mmdebstrap --variant=buildd --architectures="amd64,$arch" \
             --include="ccache,crossbuild-essential-$arch" \
+            --dpkgopt='path-exclude=/usr/share/doc/*' \
+            --dpkgopt='path-include=/usr/share/doc/*/copyright' \
+            --dpkgopt='path-exclude=/usr/share/man/*' --dpkgopt='path-exclude=/usr/share/locale/*' \
             --customize-hook="mkdir -p \"\$1/tmp/deps\"" \
             --customize-hook="copy-in $deps/debian /tmp/deps" \
             --customize-hook="chroot \"\$1\" apt-get build-dep -y --no-install-recommends -a $arch -Pcross /tmp/deps" \
             --customize-hook="rm -rf \"\$1/tmp/deps\"" \
+            --hook-dir=/usr/share/mmdebstrap/hooks/eatmydata \
             bookworm "$dir.tmp" ${sources:+"$sources"} >&2
         rm -rf "$deps"
         touch "$dir.tmp/.complete"

@@ -54,8 +54,7 @@ daemon=${RIG_DAEMON:-$build_dir/app/daemon/rangefinderd}
 [ -x "$daemon" ] || { echo "power-cut: FAIL $daemon is not built" >&2; exit 1; }
 # The rig's cached artefacts (rig.sh --prepare, ctest's system_rig_artefacts): the same
 # kernel image and initramfs; gpio-sim is not needed here.
-cache=$build_dir/tests/system/rig-cache/$kver
-mkdir -p "$cache"
+cache=$(rig_cache_dir "$build_dir" "$kver")
 kernel=$(rig_kernel_image "$kver" "$cache")
 initramfs=$(rig_build_initramfs "$kver" "$cache") || { echo "power-cut: FAIL building the initramfs" >&2; exit 1; }
 

@@ -79,8 +79,7 @@ for tool in rig_frame_feeder rig_frame_grab rig_frame_convert rig_make_frames; d
         exit 1
     }
 done
-cache=$tools_dir/rig-cache/$kver
-mkdir -p "$cache"
+cache=$(rig_cache_dir "$build_dir" "$kver")
 
 t=$(now)
 kernel=$(rig_kernel_image "$kver" "$cache")

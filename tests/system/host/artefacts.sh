@@ -3,6 +3,15 @@
 # initramfs, each built once per kernel version and input hash and then reused. Sourced by rig.sh.
 # shellcheck shell=bash
 
+# rig_cache_dir BUILD-DIR KVER: where the artefacts of kernel KVER are kept, printed (and made):
+# under $RANGEFINDER_CI_CACHE/rig/ when the test command sets it (kept across clones, every
+# artefact keyed by its inputs), else in the build tree.
+rig_cache_dir() {
+    local dir=$1/tests/system/rig-cache/$2
+    [ -z "${RANGEFINDER_CI_CACHE:-}" ] || dir=$RANGEFINDER_CI_CACHE/rig/$2
+    mkdir -p "$dir" && echo "$dir"
+}
+
 # The kernel the rig boots: $RIG_KERNEL if set, else the one linux-image-amd64 depends on, else
 # the newest /boot/vmlinuz-* that has modules and headers. Never a hard-coded version.
 rig_kernel_version() {

@@ -7,6 +7,7 @@ rangefinder_add_gtest(cli_test SOURCES cli_test.cpp history_command_test.cpp
 
 add_test(NAME cli_binary_solve_contract
          COMMAND rangefinder solve --area 13466.3 --json)
+rangefinder_unit_needs(rangefinder rangefinderd)
 set_tests_properties(cli_binary_solve_contract PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION [[^\{"area":13466\.3,"distance_cm":32\.58[0-9]*,"status":"ok"\}]])
 add_test(NAME cli_binary_out_of_range_exits_1
