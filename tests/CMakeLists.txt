@@ -91,12 +91,21 @@ endif()
 # The committed diagrams are what Graphviz draws of their .dot files.
 rangefinder_add_lint(diagrams check_diagrams.sh)
 
+# A packager's build runs the unit label only (debian/rules): with RANGEFINDER_UNIT_TESTS_ONLY
+# the folders that hold no unit test are left out (the data gates and the renderer they use,
+# the MQTT scenarios, the benchmarks), a tenth of the build.
+option(RANGEFINDER_UNIT_TESTS_ONLY "Build only the tests of ctest's unit label (and the rig's tools)" OFF)
+set(non_unit_dirs data mqtt tools/render_stereo)
 file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT test_lists)
 foreach(list_file IN LISTS test_lists)
     get_filename_component(dir ${list_file} DIRECTORY)
     string(FIND "${dir}/" "${CMAKE_CURRENT_SOURCE_DIR}/bench/" in_bench)
     if(NOT RANGEFINDER_BENCHMARKS AND in_bench EQUAL 0)
+        continue()
+    endif()
+    file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${dir})
+    if(RANGEFINDER_UNIT_TESTS_ONLY AND rel IN_LIST non_unit_dirs)
         continue()
     endif()
     add_subdirectory(${dir})
