@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The fused detector against the OpenCV reference on random frames and random settings.
+#include <cstdint>
 #include <cstdlib>
 #include <random>
 #include <sstream>
@@ -223,6 +224,9 @@ Case makeCase(int n) {
     Rng group(0x15u * 100003u + unsigned(n / kGroup));
     const RedThreshold red = randomThreshold(group);
     Rng rng(unsigned(n) * 2654435761u + 15u);
+    // cv::randu and cv::randn draw from OpenCV's own generator: seeded per frame too, so that
+    // frame n alone (RANGEFINDER_PROPERTY_FRAME) is the frame n of a whole run.
+    cv::theRNG() = cv::RNG(std::uint64_t(n) * 0x9E3779B97F4A7C15u + 15u);
     Case c{{}, chance(rng, 0.5) ? PixelFormat::Yuyv : PixelFormat::Bgr, randomSettings(rng, red)};
     const cv::Mat bgr = randomScene(rng, randomSize(rng));
     c.frame = c.format == PixelFormat::Bgr ? bgr : randomYuyv(rng, bgr);
