@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Benchmarks of the ranging pipeline: one 640x480 frame through vision (BGR and YUYV), one
 // stereo pair to a distance, a ten-pair reading, a tilted disc's pair through every method, and
-// the cubic solve alone.
+// the cubic solve alone; a failed sanity check exits 1.
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -10,6 +10,7 @@
 #include "app/ranging/fused_model.h"
 #include "app/ranging/reading.h"
 #include "app/vision/target.h"
+#include "tests/bench/bench_reporter.h"
 #include "tests/unit/support/synth.h"
 #include "tests/unit/support/tilted_disc.h"
 
@@ -98,4 +99,12 @@ BENCHMARK(BM_SolveThesisCubic)->Unit(benchmark::kMicrosecond);
 } // namespace
 } // namespace rangefinder
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 2;
+    rangefinder::bench::BenchReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    benchmark::Shutdown();
+    return reporter.failures() == 0 ? 0 : 1;
+}
