@@ -139,9 +139,13 @@ Verdicts verdictsOf(const std::string& dataset, const std::filesystem::path& pro
                           : tl::expected<cli::MeasuredDataset, std::string>{};
     EXPECT_TRUE(measured) << (measured ? "" : measured.error());
     Verdicts v;
+    std::string inconsistentAt;
     for (const cli::Row& r : measured ? measured->rows : std::vector<cli::Row>{}) {
         ++v.pairs;
-        v.inconsistent += r.pair.status == ranging::Status::Inconsistent ? 1 : 0;
+        if (r.pair.status == ranging::Status::Inconsistent) {
+            ++v.inconsistent;
+            inconsistentAt += " " + std::to_string(std::lround(r.actualCm.value_or(0)));
+        }
         v.withDropped += r.pair.dropped.empty() ? 0 : 1;
         if (r.pair.status != ranging::Status::Ok || !r.actualCm)
             continue;
@@ -151,48 +155,64 @@ Verdicts verdictsOf(const std::string& dataset, const std::filesystem::path& pro
         v.okOff += off > offPct ? 1 : 0;
     }
     std::cout << dataset << " with " << profilePath.filename() << ": " << v.pairs << " pairs, "
-              << v.ok << " ok (worst " << v.okMaxPct << " %), " << v.inconsistent
-              << " inconsistent, " << v.withDropped << " with a method dropped\n";
+              << v.ok << " ok (worst " << v.okMaxPct << " %), " << v.inconsistent << " inconsistent"
+              << (inconsistentAt.empty() ? "" : " (cm:" + inconsistentAt + ")") << ", "
+              << v.withDropped << " with a method dropped\n";
+    return v;
+}
+
+// What the README's consistency table says of one set under one profile: the pairs, how many
+// are `ok` and `inconsistent`, and how far off the worst `ok` pair may be (its figure in
+// brackets there, and the margin of tests/data/README.md). The counts are exact: the frames are
+// committed, so a model that answered `no_target` everywhere, or `ok` at a wrong distance, fails.
+struct Expected {
+    const char* dataset;
+    const std::filesystem::path& profile;
+    std::size_t pairs, ok, inconsistent;
+    double okMaxPct;
+};
+
+Verdicts expectVerdicts(const Expected& e) {
+    SCOPED_TRACE(std::string(e.dataset) + " with " + e.profile.filename().string());
+    const Verdicts v = verdictsOf(e.dataset, e.profile, ranging::Methods::All, e.okMaxPct);
+    EXPECT_EQ(v.pairs, e.pairs);
+    EXPECT_EQ(v.ok, e.ok);
+    EXPECT_EQ(v.inconsistent, e.inconsistent);
+    EXPECT_LE(v.okMaxPct, e.okMaxPct);
     return v;
 }
 
 // Issue 14: the identical rig's profile on the mixed rig's frames fused to 17 % off at 50 cm
-// and said ok. Now no pair of them is ok at a wrong distance.
+// and said ok. Now no pair of them is ok at a wrong distance: exp3's 66 are all inconsistent
+// (the README), exp5's 3 ok are within 0.21 %.
 TEST(AProfileFromAnotherRig, IsNeverOkAtAWrongDistance) {
-    for (const char* dataset : {"exp3", "exp5"}) {
-        const Verdicts v = verdictsOf(dataset, Profiles::c270(), ranging::Methods::All, 1.0);
-        EXPECT_GT(v.pairs, 0u);
-        EXPECT_EQ(v.okOff, 0u) << dataset;
-        EXPECT_GT(v.inconsistent, v.pairs / 2) << dataset;
-    }
+    expectVerdicts({"exp3", Profiles::c270(), 66, 0, 66, 1.0});
+    expectVerdicts({"exp5", Profiles::c270(), 24, 3, 21, 1.0});
 }
 
 // A rig measured with its own profile (exp5 is the rig chess_mixed was taken with) never trips
-// the rule.
+// the rule: the README's 66 of 66 `ok` (worst 0.49 %) and 24 of 24 (0.37 %).
 TEST(TheRigsOwnProfiles, NeverTripTheConsistencyRule) {
-    for (const auto& [dataset, profilePath] :
-         {std::pair{"exp2", Profiles::c270()}, std::pair{"exp5", Profiles::mixed()}}) {
-        const Verdicts v = verdictsOf(dataset, profilePath, ranging::Methods::All, 1.0);
-        EXPECT_GT(v.pairs, 0u);
-        EXPECT_EQ(v.inconsistent, 0u) << dataset;
-        EXPECT_EQ(v.withDropped, 0u) << dataset;
-        EXPECT_EQ(v.okOff, 0u) << dataset;
+    for (const auto& [dataset, profilePath, pairs, okMaxPct] :
+         {std::tuple{"exp2", Profiles::c270(), 66u, 1.0},
+          std::tuple{"exp5", Profiles::mixed(), 24u, 1.0}}) {
+        EXPECT_EQ(expectVerdicts({dataset, profilePath, pairs, pairs, 0, okMaxPct}).withDropped, 0u)
+            << dataset;
     }
 }
 
 // Where the methods honestly disagree: exp3's and exp4's rigs are not the ones their
 // chessboards were taken with (exp4's cameras are knocked a degree, exp3's mixed pair is
 // exp5's before the knock), so stereo reads 10-25 % off; and on the stereo sets at 15-20 cm
-// both area methods read 27-31 cm. Such pairs are inconsistent, never ok at a wrong distance.
+// both area methods read 27-31 cm. Such pairs are inconsistent, never ok at a wrong distance;
+// the README: 66 and 24 `inconsistent`, 31 `ok` (0.21 %) and 8 `inconsistent`, 31 `ok` (0.30 %)
+// and 6 `inconsistent` (the other four: discs off the centre line at 30-50 cm whose left area
+// method reads 0.8-1.7 % far).
 TEST(AllMethodsTogether, AreNeverOkAtAWrongDistance) {
-    for (const auto& [dataset, profilePath, offPct] :
-         {std::tuple{"exp3", Profiles::mixed(), 1.0}, std::tuple{"exp4", Profiles::c270(), 1.0},
-          std::tuple{"stereo_c270", Profiles::c270(), 2.0},
-          std::tuple{"stereo_mixed", Profiles::mixed(), 2.0}}) {
-        const Verdicts v = verdictsOf(dataset, profilePath, ranging::Methods::All, offPct);
-        EXPECT_GT(v.pairs, 0u);
-        EXPECT_EQ(v.okOff, 0u) << dataset;
-    }
+    expectVerdicts({"exp3", Profiles::mixed(), 66, 0, 66, 1.0});
+    expectVerdicts({"exp4", Profiles::c270(), 24, 0, 24, 1.0});
+    expectVerdicts({"stereo_c270", Profiles::c270(), 39, 31, 8, 2.0});
+    expectVerdicts({"stereo_mixed", Profiles::mixed(), 37, 31, 6, 2.0});
 }
 
 // The robot paper's Table I case. The thesis' three erosions take a 9 px tall board at 6 m
