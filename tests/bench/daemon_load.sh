@@ -3,6 +3,7 @@
 # The daemon's CPU share and memory while the user aims: rangefinderd on replayed frames, 2 x 30 frames/s.
 #
 #   tests/bench/daemon_load.sh [--build DIR] [--seconds N] [--format yuyv|mjpeg] [--dataset DIR]
+#                              [--max-cpu PCT] [--max-hwm-mb MB]
 #
 # Runs DIR/app/daemon/rangefinderd (default build/) with settings of its own: the dataset
 # (default tests/data/demo) replayed as both cameras at 30 frames/s, as raw YUYV (default) or
@@ -12,24 +13,36 @@
 # requires the reading to be stored, prints the peak resident memory (VmHWM, what
 # `/usr/bin/time -v` calls the maximum resident set size) and where the resident memory lies
 # (/proc/PID/smaps), and stops the daemon with SIGTERM.
-# Exit code: 0 measured, 1 the daemon failed or did not measure, 2 a bad option.
+# The gates: the CPU share at most PCT % of one core (default 5) and VmHWM at most MB (default
+# 58). Three runs on the 2-core x86 build machine (13:12 UTC, load average 13) gave 2.40-2.60 %
+# and 38.5-39.4 MB; the gates are about twice the CPU share (it is a few ticks of 20 s, and
+# load moves it) and 1.5x the memory.
+# Exit code: 0 measured within the gates, 1 the daemon failed, did not measure or was above a
+# gate, 2 a bad option.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=build
 seconds=20
 format=yuyv
 dataset=$PWD/tests/data/demo
+max_cpu=5
+max_hwm_mb=58
 while [[ $# -gt 0 ]]; do
     case $1 in
     --build) build=$2; shift 2 ;;
     --seconds) seconds=$2; shift 2 ;;
     --format) format=$2; shift 2 ;;
     --dataset) dataset=$(realpath "$2"); shift 2 ;;
-    *) echo "daemon_load.sh: unknown option $1 (--build, --seconds, --format, --dataset)" >&2; exit 2 ;;
+    --max-cpu) max_cpu=$2; shift 2 ;;
+    --max-hwm-mb) max_hwm_mb=$2; shift 2 ;;
+    *) echo "daemon_load.sh: unknown option $1 (--build, --seconds, --format, --dataset, --max-cpu, --max-hwm-mb)" >&2; exit 2 ;;
     esac
 done
 [[ $format == yuyv || $format == mjpeg ]] || { echo "daemon_load.sh: --format yuyv or mjpeg" >&2; exit 2; }
 [[ $seconds =~ ^[0-9]+$ && $seconds -gt 0 ]] || { echo "daemon_load.sh: --seconds N > 0" >&2; exit 2; }
+for gate in "$max_cpu" "$max_hwm_mb"; do
+    [[ $gate =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "daemon_load.sh: --max-cpu and --max-hwm-mb take a number" >&2; exit 2; }
+done
 daemon=$build/app/daemon/rangefinderd
 cli=$build/app/cli/rangefinder
 for program in "$daemon" "$cli"; do
@@ -73,8 +86,8 @@ hz=$(getconf CLK_TCK)
 before=$(ticks)
 sleep "$seconds"
 after=$(ticks)
-awk -v d=$((after - before)) -v hz="$hz" -v s="$seconds" -v f="$format" \
-    'BEGIN { printf "daemon CPU while aiming (%s, 2 x 30 frames/s, %d s): %.2f %% of one core\n", f, s, 100 * d / (hz * s) }'
+cpu=$(awk -v d=$((after - before)) -v hz="$hz" -v s="$seconds" 'BEGIN { printf "%.2f", 100 * d / (hz * s) }')
+echo "daemon CPU while aiming ($format, 2 x 30 frames/s, $seconds s): $cpu % of one core (gate: $max_cpu %)"
 
 "$cli" press --socket "$work/control.sock" > /dev/null
 for _ in $(seq 50); do
@@ -87,6 +100,7 @@ if ! grep -q "reading ok" "$work/daemon.log"; then
     exit 1
 fi
 awk '/VmHWM|VmRSS/ {printf "%s %.1f MB\n", $1, $2 / 1024}' "/proc/$pid/status"
+hwm_mb=$(awk '/VmHWM/ {printf "%.1f", $2 / 1024}' "/proc/$pid/status")
 # Resident memory by kind: libraries (file mappings), the heap and anonymous mappings (thread
 # stacks, malloc's arenas, large buffers).
 awk '/^[0-9a-f]+-[0-9a-f]+ / { name = (NF >= 6 ? $6 : "[anonymous]"); if (name ~ /\.so/) { n = split(name, p, "/"); name = p[n] } }
@@ -97,3 +111,13 @@ kill -TERM "$pid"
 wait "$pid" && status=0 || status=$?
 pid=
 [[ $status -eq 0 ]] || { echo "daemon_load.sh: rangefinderd exited $status" >&2; exit 1; }
+# above V G: true when the figure V is above its gate G (both decimals).
+above() { awk -v v="$1" -v g="$2" 'BEGIN { exit !(v > g) }'; }
+if above "$cpu" "$max_cpu"; then
+    echo "daemon_load.sh: the daemon used $cpu % of one core, above the gate of $max_cpu %" >&2
+    exit 1
+fi
+if above "$hwm_mb" "$max_hwm_mb"; then
+    echo "daemon_load.sh: the daemon's peak resident memory $hwm_mb MB is above the gate of $max_hwm_mb MB" >&2
+    exit 1
+fi

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // Benchmarks of the ranging pipeline: one 640x480 frame through vision (BGR and YUYV), one
 // stereo pair to a distance, a ten-pair reading, a tilted disc's pair through every method, and
-// the cubic solve alone; a failed sanity check exits 1.
+// the cubic solve alone; a failed sanity check or a ratio below its gate exits 1.
+#include <utility>
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <opencv2/imgproc.hpp>
 
 #include "app/ranging/area_cubic_model.h"
 #include "app/ranging/fused_model.h"
@@ -24,17 +26,34 @@ cv::Mat scene() {
     return frame;
 }
 
+// The first detection builds the red table (80-90 ms, vision_bench's red_table/*): outside the
+// timing, or a short run (ctest's --benchmark_min_time=0.05) times the table, not the frame.
 void BM_DetectBgrFrame(benchmark::State& state) {
     const cv::Mat frame = scene();
     vision::TargetDetector detector;
+    detector.detect(frame);
     for (auto _ : state)
         benchmark::DoNotOptimize(detector.detect(frame));
 }
 BENCHMARK(BM_DetectBgrFrame)->Unit(benchmark::kMillisecond);
 
+// The yardstick the gates divide by: OpenCV's BGR to HSV of the same frame, the first step of
+// the OpenCV path, a cost the product's code does not change. In one run the machine's speed
+// and load cancel out of the ratios.
+void BM_YardstickBgrToHsv(benchmark::State& state) {
+    const cv::Mat frame = scene();
+    cv::Mat hsv;
+    for (auto _ : state) {
+        cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV);
+        benchmark::DoNotOptimize(hsv.data);
+    }
+}
+BENCHMARK(BM_YardstickBgrToHsv)->Unit(benchmark::kMillisecond);
+
 void BM_DetectYuyvFrame(benchmark::State& state) {
     const cv::Mat frame = test::toYuyv(scene());
     vision::TargetDetector detector;
+    detector.detect(frame, core::PixelFormat::Yuyv);
     for (auto _ : state)
         benchmark::DoNotOptimize(detector.detect(frame, core::PixelFormat::Yuyv));
 }
@@ -57,6 +76,7 @@ void BM_TenPairsFromFrames(benchmark::State& state) {
     const cv::Mat frame = test::toYuyv(scene());
     vision::TargetDetector left, right;
     const ranging::AreaCubicModel model;
+    left.detect(frame, core::PixelFormat::Yuyv); // the shared red table, outside the timing
     for (auto _ : state) {
         std::vector<ranging::PairReading> pairs;
         for (int i = 0; i < 10; ++i)
@@ -96,6 +116,18 @@ void BM_SolveThesisCubic(benchmark::State& state) {
 }
 BENCHMARK(BM_SolveThesisCubic)->Unit(benchmark::kMicrosecond);
 
+// The README's figures as ratios to the yardstick in the same run: the yardstick's median over
+// each benchmark's must be at least this (ctest fails below). Five runs of ctest's command
+// (`pipeline_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// --benchmark_min_time=0.05`, 13:10 UTC, load average 13) gave 1.47-1.59 (BGR detect, 0.23 ms),
+// 1.67-1.78 (YUYV, 0.20 ms) and 1.77-1.83 (the tilted pair, 0.20 ms); each gate is 0.75 of the
+// least, as in vision_bench, so a step 1.33x slower fails.
+constexpr std::pair<const char*, double> kOverYardstick[] = {
+    {"BM_DetectBgrFrame", 1.10},  // README 0.42 ms (vision_bench's frames)
+    {"BM_DetectYuyvFrame", 1.25}, // README 0.37 ms
+    {"BM_FuseTiltedPair", 1.33},  // README 0.36 ms
+};
+
 } // namespace
 } // namespace rangefinder
 
@@ -105,6 +137,8 @@ int main(int argc, char** argv) {
         return 2;
     rangefinder::bench::BenchReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
+    for (const auto& [name, atLeast] : rangefinder::kOverYardstick)
+        reporter.ratioGate("BM_YardstickBgrToHsv", name, atLeast);
     benchmark::Shutdown();
     return reporter.failures() == 0 ? 0 : 1;
 }

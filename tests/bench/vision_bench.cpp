@@ -2,6 +2,7 @@
 // The fused detector beside the OpenCV reference and the seed's method, one thread, same frames.
 //
 //   vision_bench [--benchmark_repetitions=5 ...]   times all three, prints the medians' ratios
+//                                                   and exits 1 below kRatioGates
 //   vision_bench --once=METHOD,FORMAT,SIZE          one pass over the frames, for callgrind
 //                                                   (tests/bench/vision_instructions.sh)
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include "app/vision/target.h"
 #include "drivers/camera/dataset.h"
 #include "drivers/camera/image_file.h"
+#include "tests/bench/bench_reporter.h"
 #include "tests/unit/support/reference_detector.h"
 #include "tests/unit/support/synth.h"
 
@@ -144,26 +146,35 @@ int once(const std::string& spec) {
     return 0;
 }
 
-// Keeps the medians (CPU time) and prints, after the run, how many times faster the fused
-// detector is than each of the others.
-class RatioReporter : public benchmark::ConsoleReporter {
+// The least the fused detector must be faster than the OpenCV path and than the seed's method:
+// the medians' ratios of one run, so the machine's speed and load, which slow all three alike,
+// cancel; ctest fails below them. Five runs of ctest's command (`vision_bench
+// --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_min_time=0.05`,
+// 13:10 UTC, load average 13) gave the least ratios 14.4 / 5.43 (YUYV 640x480), 17.0 / 6.26
+// (YUYV 1280x720), 13.3 / 4.53 (BGR 640x480), 15.1 / 5.14 (BGR 1280x720), each within 6 % over
+// the runs; each gate is 0.75 of that, so a fused detector 1.33x slower fails. ctest runs the
+// benchmarks at normal priority; at nice 19 under that load one run's BGR ratios fell to
+// 0.62-0.7 of those, and such a run can fail.
+struct RatioGate {
+    const char* group;
+    double overReference, overSeed;
+};
+constexpr RatioGate kRatioGates[] = {{"yuyv_640x480/", 10.8, 4.0},
+                                     {"yuyv_1280x720/", 12.7, 4.7},
+                                     {"bgr_640x480/", 10.0, 3.4},
+                                     {"bgr_1280x720/", 11.3, 3.8}};
+
+// Prints, after the run, how many times faster the fused detector is than each of the others,
+// and holds those ratios to kRatioGates.
+class RatioReporter : public BenchReporter {
 public:
-    void ReportRuns(const std::vector<Run>& runs) override {
-        ConsoleReporter::ReportRuns(runs);
-        for (const Run& r : runs)
-            if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
-                median_[r.run_name.function_name] = r.GetAdjustedCPUTime();
-    }
     void printRatios() const {
         std::printf(
             "\nmedian CPU time per frame, one thread (ms); the fused detector is N x faster\n");
         for (const char* format : kFormats)
             for (const cv::Size size : kSizes) {
                 const std::string group = std::string(format) + "_" + sizeName(size) + "/";
-                auto at = [&](const char* m) {
-                    const auto it = median_.find(group + m);
-                    return it == median_.end() ? 0.0 : it->second;
-                };
+                auto at = [&](const char* m) { return 1e3 * medianSeconds(group + m); };
                 if (at("fused") <= 0)
                     continue;
                 std::printf("%-15s reference %.3f  seed %.3f  fused %.4f  ->  %.1fx the reference, "
@@ -174,8 +185,13 @@ public:
             }
     }
 
-private:
-    std::map<std::string, double> median_;
+    void gateRatios() {
+        for (const RatioGate& g : kRatioGates) {
+            const std::string group = g.group;
+            ratioGate(group + "reference", group + "fused", g.overReference);
+            ratioGate(group + "seed", group + "fused", g.overSeed);
+        }
+    }
 };
 
 } // namespace
@@ -214,6 +230,7 @@ int main(int argc, char** argv) {
     RatioReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
     reporter.printRatios();
+    reporter.gateRatios();
     benchmark::Shutdown();
-    return 0;
+    return reporter.failures() == 0 ? 0 : 1;
 }
