@@ -56,71 +56,103 @@ Errors errorsOf(const std::string& dataset, const std::filesystem::path& profile
     return e;
 }
 
-TEST(Exp2AfterCalibrate, IsWithinHalfAPercentOverTwentyFiveToFiftyCentimetres) {
-    const Errors e = errorsOf("exp2", Profiles::c270(), ranging::Methods::Area);
+// Each gate sits near the README's figure: the worst of three renderings of the set (the
+// committed frames and SEED_OFFSET=100000 and 200000 of tests/tools/make_datasets.sh, the
+// calibration sets re-rendered too) plus 10 % of it, rounded up to the next 0.01, so that a
+// re-rendered set passes while a regression of about 1.5x the README's figure fails (each
+// comment says how many times the README's figure its gate is). tests/data/README.md, "The
+// gates' margins".
+struct Gate {
+    double tableMaxPct, pairMaxPct; // the README's "max (worst single pair)"
+};
+
+// README 0.17 % (0.43 %); the renderings: 0.17 (0.43), 0.25 (0.48): 1.65x and 1.16x the README's
+// (the pair's gate stays the old 0.5, tighter than 10 % over 0.48).
+constexpr Gate kExp2{0.28, 0.5};
+// README 0.11 % (0.34 %); 0.11 (0.34), 0.14 (0.39), 0.15 (0.30): 1.55x and 1.29x the README's.
+constexpr Gate kExp3{0.17, 0.44};
+// README 0.24 % (0.38 %); 0.24 (0.38), 0.28 (0.46), 0.33 (0.47): 1.54x and 1.37x the README's.
+constexpr Gate kExp5{0.37, 0.52};
+
+void expectAreaAccuracy(const std::string& dataset, const std::filesystem::path& profilePath,
+                        std::size_t pairs, Gate gate) {
+    const Errors e = errorsOf(dataset, profilePath, ranging::Methods::Area);
     EXPECT_EQ(e.measured, e.pairs);
-    EXPECT_EQ(e.pairs, 66u);
-    EXPECT_LE(e.tableMaxPct, 0.5);
-    EXPECT_LE(e.pairMaxPct, 0.5);
+    EXPECT_EQ(e.pairs, pairs);
+    EXPECT_LE(e.tableMaxPct, gate.tableMaxPct);
+    EXPECT_LE(e.pairMaxPct, gate.pairMaxPct);
 }
 
-TEST(Exp3AfterCalibrate, IsWithinOnePercentWithTwoDifferentCameras) {
-    const Errors e = errorsOf("exp3", Profiles::mixed(), ranging::Methods::Area);
-    EXPECT_EQ(e.measured, e.pairs);
-    EXPECT_EQ(e.pairs, 66u);
-    EXPECT_LE(e.tableMaxPct, 1.0);
-    EXPECT_LE(e.pairMaxPct, 1.0);
+TEST(Exp2AfterCalibrate, IsWithinItsPublishedAccuracyOverTwentyFiveToFiftyCentimetres) {
+    expectAreaAccuracy("exp2", Profiles::c270(), 66, kExp2);
 }
 
-TEST(Exp5AfterCalibrate, IsWithinOnePercentWithTwoDifferentKnockedCameras) {
-    const Errors e = errorsOf("exp5", Profiles::mixed(), ranging::Methods::Area);
-    EXPECT_EQ(e.measured, e.pairs);
-    EXPECT_EQ(e.pairs, 24u);
-    EXPECT_LE(e.tableMaxPct, 1.0);
-    EXPECT_LE(e.pairMaxPct, 1.0);
+TEST(Exp3AfterCalibrate, IsWithinItsPublishedAccuracyWithTwoDifferentCameras) {
+    expectAreaAccuracy("exp3", Profiles::mixed(), 66, kExp3);
 }
 
-// The renderer's rigs: cameras 80 mm apart; c270 fx = fy = 562 px, usb5mp 735 px.
-void expectRecovered(const std::filesystem::path& path, double leftFx, double rightFx) {
+TEST(Exp5AfterCalibrate, IsWithinItsPublishedAccuracyWithTwoDifferentKnockedCameras) {
+    expectAreaAccuracy("exp5", Profiles::mixed(), 24, kExp5);
+}
+
+// The renderer's rigs: cameras 80 mm apart; c270 fx = fy = 562 px, usb5mp 735 px. The README:
+// baseline 79.991 mm (-0.011 %), fx 562.05 / 561.84, stereo RMS 0.053 px; the mixed pair
+// 80.036 mm (+0.045 %), fx 735.43 / 562.43, 0.065 px. The three renderings' worst: c270
+// baseline -0.015 %, a focal length 0.039 % off, RMS 0.0545 px; mixed +0.045 %, 0.103 %,
+// 0.065 px. The gates, as above: c270 0.02 % (1.8x the README's -0.011 %: the renderer's noise
+// is that large), 0.05 %, 0.08 px; mixed 0.05 % (1.1x), 0.12 %, 0.08 px (1.2x its 0.065).
+struct RigGate {
+    double leftFx, rightFx;              // the rendered rig's
+    double baselinePct, focalPct, rmsPx; // the gates
+};
+constexpr RigGate kC270Rig{562, 562, 0.02, 0.05, 0.08};
+constexpr RigGate kMixedRig{735, 562, 0.05, 0.12, 0.08};
+
+void expectRecovered(const std::filesystem::path& path, const RigGate& g) {
     const config::Profile p = profile(path);
     ASSERT_TRUE(p.stereo);
     const ranging::StereoCalibration& s = *p.stereo;
     std::cout << path.filename() << ": baseline " << s.baselineMm() << " mm, fx " << s.left.fx()
               << " / " << s.right.fx() << ", fy " << s.left.fy() << " / " << s.right.fy()
               << " px, stereo RMS " << s.rmsStereoPx << " px\n";
-    EXPECT_NEAR(s.baselineMm(), 80.0, 0.005 * 80);
-    EXPECT_NEAR(s.left.fx(), leftFx, 0.01 * leftFx);
-    EXPECT_NEAR(s.left.fy(), leftFx, 0.01 * leftFx);
-    EXPECT_NEAR(s.right.fx(), rightFx, 0.01 * rightFx);
-    EXPECT_NEAR(s.right.fy(), rightFx, 0.01 * rightFx);
-    EXPECT_LT(s.rmsStereoPx, 0.2);
+    EXPECT_NEAR(s.baselineMm(), 80.0, g.baselinePct / 100 * 80);
+    for (const auto& [focal, rendered] :
+         {std::pair{s.left.fx(), g.leftFx}, std::pair{s.left.fy(), g.leftFx},
+          std::pair{s.right.fx(), g.rightFx}, std::pair{s.right.fy(), g.rightFx}})
+        EXPECT_NEAR(focal, rendered, g.focalPct / 100 * rendered);
+    EXPECT_LT(s.rmsStereoPx, g.rmsPx);
 }
 
 TEST(CalibrateStereoOnIdenticalCameras, RecoversTheBaselineAndFocalLengths) {
-    expectRecovered(Profiles::c270(), 562, 562);
+    expectRecovered(Profiles::c270(), kC270Rig);
 }
 
 TEST(CalibrateStereoOnDifferentCameras, RecoversTheBaselineAndFocalLengths) {
-    expectRecovered(Profiles::mixed(), 735, 562);
+    expectRecovered(Profiles::mixed(), kMixedRig);
 }
 
-void expectStereoAccuracy(const std::string& dataset, const std::filesystem::path& profilePath) {
-    const Errors near = errorsOf(dataset, profilePath, ranging::Methods::Stereo, 15, 100);
-    EXPECT_EQ(near.measured, near.pairs);
-    EXPECT_GT(near.pairs, 20u);
-    EXPECT_LE(near.pairMaxPct, 1.0);
+// Stereo at 15-200 cm, every pair measured. README 0.05 % (0.17 %) and 0.14 % (0.26 %); the
+// three renderings: c270 0.05 (0.17), 0.05 (0.10), 0.04 (0.13): 1.2x and 1.1x the README's;
+// mixed 0.14 (0.26), 0.10 (0.48), 0.06 (0.33): 1.1x and 2.0x (one pair at 200 cm, where a
+// tenth of a pixel of disparity is 0.3 %, varies that much between renderings).
+constexpr Gate kStereoC270{0.06, 0.19};
+constexpr Gate kStereoMixed{0.16, 0.53};
+
+void expectStereoAccuracy(const std::string& dataset, const std::filesystem::path& profilePath,
+                          std::size_t pairs, Gate gate) {
     const Errors all = errorsOf(dataset, profilePath, ranging::Methods::Stereo, 15, 200);
     EXPECT_EQ(all.measured, all.pairs);
-    EXPECT_GT(all.pairs, near.pairs);
-    EXPECT_LE(all.pairMaxPct, 2.0);
+    EXPECT_EQ(all.pairs, pairs);
+    EXPECT_LE(all.tableMaxPct, gate.tableMaxPct);
+    EXPECT_LE(all.pairMaxPct, gate.pairMaxPct);
 }
 
-TEST(StereoOnIdenticalCameras, IsWithinOnePercentTo100AndTwoPercentTo200Centimetres) {
-    expectStereoAccuracy("stereo_c270", Profiles::c270());
+TEST(StereoOnIdenticalCameras, IsWithinItsPublishedAccuracyTo200Centimetres) {
+    expectStereoAccuracy("stereo_c270", Profiles::c270(), 39, kStereoC270);
 }
 
-TEST(StereoOnDifferentCameras, IsWithinOnePercentTo100AndTwoPercentTo200Centimetres) {
-    expectStereoAccuracy("stereo_mixed", Profiles::mixed());
+TEST(StereoOnDifferentCameras, IsWithinItsPublishedAccuracyTo200Centimetres) {
+    expectStereoAccuracy("stereo_mixed", Profiles::mixed(), 37, kStereoMixed);
 }
 
 // What the consistency rule made of every pair of `dataset` under a profile's `methods`.
@@ -191,11 +223,13 @@ TEST(AProfileFromAnotherRig, IsNeverOkAtAWrongDistance) {
 }
 
 // A rig measured with its own profile (exp5 is the rig chess_mixed was taken with) never trips
-// the rule: the README's 66 of 66 `ok` (worst 0.49 %) and 24 of 24 (0.37 %).
+// the rule: the README's 66 of 66 `ok` (worst 0.49 %) and 24 of 24 (0.37 %). The worst `ok`
+// pair's gates as above: exp2 0.49 and 0.40 re-rendered, so 0.54 (1.1x); exp5 0.37, 0.44, 0.42,
+// so 0.48 (1.3x).
 TEST(TheRigsOwnProfiles, NeverTripTheConsistencyRule) {
     for (const auto& [dataset, profilePath, pairs, okMaxPct] :
-         {std::tuple{"exp2", Profiles::c270(), 66u, 1.0},
-          std::tuple{"exp5", Profiles::mixed(), 24u, 1.0}}) {
+         {std::tuple{"exp2", Profiles::c270(), 66u, 0.54},
+          std::tuple{"exp5", Profiles::mixed(), 24u, 0.48}}) {
         EXPECT_EQ(expectVerdicts({dataset, profilePath, pairs, pairs, 0, okMaxPct}).withDropped, 0u)
             << dataset;
     }
@@ -207,12 +241,14 @@ TEST(TheRigsOwnProfiles, NeverTripTheConsistencyRule) {
 // both area methods read 27-31 cm. Such pairs are inconsistent, never ok at a wrong distance;
 // the README: 66 and 24 `inconsistent`, 31 `ok` (0.21 %) and 8 `inconsistent`, 31 `ok` (0.30 %)
 // and 6 `inconsistent` (the other four: discs off the centre line at 30-50 cm whose left area
-// method reads 0.8-1.7 % far).
+// method reads 0.8-1.7 % far). The worst `ok` pair of the stereo sets, as above: 0.21, 0.17,
+// 0.22, so 0.24 (1.1x); 0.30, 0.48, 0.33, so 0.53 (1.8x). The counts hold for the committed
+// frames only: re-rendered, a pair or two near the rule's limit change side.
 TEST(AllMethodsTogether, AreNeverOkAtAWrongDistance) {
     expectVerdicts({"exp3", Profiles::mixed(), 66, 0, 66, 1.0});
     expectVerdicts({"exp4", Profiles::c270(), 24, 0, 24, 1.0});
-    expectVerdicts({"stereo_c270", Profiles::c270(), 39, 31, 8, 2.0});
-    expectVerdicts({"stereo_mixed", Profiles::mixed(), 37, 31, 6, 2.0});
+    expectVerdicts({"stereo_c270", Profiles::c270(), 39, 31, 8, 0.24});
+    expectVerdicts({"stereo_mixed", Profiles::mixed(), 37, 31, 6, 0.53});
 }
 
 // The robot paper's Table I case. The thesis' three erosions take a 9 px tall board at 6 m

@@ -2,6 +2,7 @@
 // Shared helpers of the recorded-frame tests: dataset paths, the CLI in-process, measuring.
 #pragma once
 
+#include <cstdlib>
 #include <filesystem>
 #include <initializer_list>
 #include <map>
@@ -18,8 +19,13 @@
 
 namespace rangefinder::datatest {
 
+// The committed frames, or those of RANGEFINDER_DATA_DIR: the same sets re-rendered with other
+// seeds (`DATA_DIR=DIR SEED_OFFSET=K tests/tools/make_datasets.sh`), which is how the gates'
+// margins were chosen (tests/data/README.md).
 inline std::filesystem::path dataDir(const std::string& name = {}) {
-    return std::filesystem::path(RANGEFINDER_TEST_DATA_DIR) / name;
+    const char* other = std::getenv("RANGEFINDER_DATA_DIR");
+    const bool set = other != nullptr && *other != 0;
+    return std::filesystem::path(set ? other : RANGEFINDER_TEST_DATA_DIR) / name;
 }
 
 // `rangefinder ARGS...` run in this process, exactly as main() would run it.

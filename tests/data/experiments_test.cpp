@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Accuracy gates of the thesis' five experiments on our recorded frames, with the thesis' cubic.
-// The bounds are what the method achieves today plus a little room; later issues tighten them.
+// Each gate sits near the README's figure: that figure plus the margin tests/data/README.md gives.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -41,25 +41,42 @@ Accuracy accuracyOf(const std::string& name) {
     return a;
 }
 
-// The gate of the identical-camera experiments: every pair measured, every distance within
-// 1.5 % (mean 0.7 %), and no single pair beyond 1.5 %. Today: 1.1-1.3 % and 0.4-0.5 %.
+// The README's figures of one identical-camera experiment and their gates: |error| of each
+// distance's mean pair (max, mean) and of the worst single pair, in %.
+struct Gate {
+    double maxPct, meanPct, pairMaxPct;
+};
+
+// The gate of the identical-camera experiments: every pair measured, every distance and pair
+// within its gate.
 void expectIdenticalCameraAccuracy(const std::string& name, std::size_t pairs,
-                                   std::size_t distances) {
+                                   std::size_t distances, Gate gate) {
     const Accuracy a = accuracyOf(name);
     EXPECT_EQ(a.pairs, pairs);
     EXPECT_EQ(a.measured, pairs);
     EXPECT_EQ(a.tableError.rows, distances);
-    EXPECT_LE(a.tableError.maxPct, 1.5);
-    EXPECT_LE(a.tableError.meanPct, 0.7);
-    EXPECT_LE(a.pairMaxPct, 1.5);
+    EXPECT_LE(a.tableError.maxPct, gate.maxPct);
+    EXPECT_LE(a.tableError.meanPct, gate.meanPct);
+    EXPECT_LE(a.pairMaxPct, gate.pairMaxPct);
 }
 
-TEST(TheExp1Frames, AreWithinOnePointFivePercentAtEveryDistance) {
-    expectIdenticalCameraAccuracy("exp1", 22, 11);
+// The README's figures (max, mean, worst pair) and their gates: 10 % over the worst of the
+// renderings, rounded up to the next 0.01, never looser than the old 1.5 %, so a regression of
+// 1.5x the figure fails where the renderer's noise allows (tests/data/README.md, "The gates'
+// margins"). Re-rendered with SEED_OFFSET=100000 (tests/tools/make_datasets.sh): exp2 1.15 %,
+// 0.48 %, pair 1.44 %; exp1, two repeats a distance and each frame a render of its own, 1.53 %,
+// 0.56 %, pair 1.58 %, so its max and pair keep the old 1.5 % (1.25x and 1.21x the README's)
+// and a re-rendered exp1 can fail them; exp4 was not re-rendered in time: 10 % over its own.
+constexpr Gate kExp1{1.5, 0.62, 1.5};   // README 1.20 %, 0.47 %, worst pair 1.24 %
+constexpr Gate kExp2{1.27, 0.53, 1.5};  // README 1.11 %, 0.48 %, 1.17 %
+constexpr Gate kExp4{1.22, 0.45, 1.39}; // README 1.11 %, 0.41 %, 1.26 %
+
+TEST(TheExp1Frames, AreWithinTheirPublishedAccuracyAtEveryDistance) {
+    expectIdenticalCameraAccuracy("exp1", 22, 11, kExp1);
 }
 
-TEST(TheExp2Frames, AreWithinOnePointFivePercentAtEveryDistance) {
-    expectIdenticalCameraAccuracy("exp2", 66, 11);
+TEST(TheExp2Frames, AreWithinTheirPublishedAccuracyAtEveryDistance) {
+    expectIdenticalCameraAccuracy("exp2", 66, 11, kExp2);
 }
 
 TEST(TheExp2Frames, ScatterLessThanAMillimetreBetweenRepeats) {
@@ -87,34 +104,37 @@ TEST(TheExp2Frames, HaveTheThesisAreasWithinThreePercent) {
     EXPECT_NEAR(logSum / double(a.table.size()), 0.0, 0.01);
 }
 
-TEST(TheExp3Frames, ReadTooNearByTwelveToNineteenPercentLikeTheThesis) {
+// Two different cameras under the one cubic read 13.6-18.0 % (exp3) and 13.6-15.9 % (exp5) too
+// near (the README); each distance is held within half a point of that range. Re-rendered
+// (SEED_OFFSET=100000, 200000) the worst distance moved 0.1 points at most.
+TEST(TheExp3Frames, ReadTooNearByThirteenToEighteenPercentLikeTheThesis) {
     const Accuracy a = accuracyOf("exp3");
     EXPECT_EQ(a.measured, 66u);
     ASSERT_EQ(a.table.size(), 11u);
     for (const cli::TableRow& t : a.table) {
         SCOPED_TRACE(*t.actualCm);
         ASSERT_TRUE(t.errorPct);
-        EXPECT_LE(*t.errorPct, -12.5);
-        EXPECT_GE(*t.errorPct, -19.5);
+        EXPECT_LE(*t.errorPct, -13.1);
+        EXPECT_GE(*t.errorPct, -18.5);
         // Table 4.12 against 4.11: the left camera sees the disc 1.55-1.98 times larger.
         EXPECT_GE(t.leftArea / t.rightArea, 1.55);
         EXPECT_LE(t.leftArea / t.rightArea, 1.98);
     }
 }
 
-TEST(TheExp4Frames, AreWithinOnePointFivePercentDespiteTheKnockedCameras) {
-    expectIdenticalCameraAccuracy("exp4", 24, 8);
+TEST(TheExp4Frames, AreWithinTheirPublishedAccuracyDespiteTheKnockedCameras) {
+    expectIdenticalCameraAccuracy("exp4", 24, 8, kExp4);
 }
 
-TEST(TheExp5Frames, ReadTooNearByTwelveToSeventeenPercentLikeTheThesis) {
+TEST(TheExp5Frames, ReadTooNearByThirteenToSixteenPercentLikeTheThesis) {
     const Accuracy a = accuracyOf("exp5");
     EXPECT_EQ(a.measured, a.pairs);
     ASSERT_EQ(a.table.size(), 8u);
     for (const cli::TableRow& t : a.table) {
         SCOPED_TRACE(*t.actualCm);
         ASSERT_TRUE(t.errorPct);
-        EXPECT_LE(*t.errorPct, -12.5);
-        EXPECT_GE(*t.errorPct, -17.0);
+        EXPECT_LE(*t.errorPct, -13.1);
+        EXPECT_GE(*t.errorPct, -16.4);
     }
 }
 

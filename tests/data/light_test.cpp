@@ -52,33 +52,59 @@ std::map<std::string, Light> byLight(const std::string& dataset, const std::stri
     return out;
 }
 
-void expectEveryPairOkWithinHalfAPercent(const std::map<std::string, Light>& lights) {
+// The worst pair of a set under one method, over all its lights, at most `gatePct`, and every
+// pair `ok`.
+void expectEveryPairOkWithin(const std::map<std::string, Light>& lights, double gatePct) {
+    double worst = 0;
     for (const auto& [value, l] : lights) {
         EXPECT_EQ(l.ok, l.pairs) << value;
-        EXPECT_LE(l.maxPct, 0.5) << value;
+        EXPECT_LE(l.maxPct, gatePct) << value;
+        worst = std::max(worst, l.maxPct);
     }
+    std::cout << "worst pair " << worst << " % (gate " << gatePct << " %)\n";
 }
 
-TEST(TheExposureFrames, AreOkAndWithinHalfAPercentFromPointFourToTwiceTheLight) {
-    for (const ranging::Methods m :
-         {ranging::Methods::Area, ranging::Methods::Stereo, ranging::Methods::All}) {
-        SCOPED_TRACE(nameOf(m));
-        const auto lights = byLight("exposure", "light", m);
+// The gates of the README's light table ("after" columns, the worst light of each method):
+// each is the worst of three renderings (the committed frames and SEED_OFFSET=100000, 200000 of
+// tests/tools/make_datasets.sh, calib and chess_c270 re-rendered too) plus 10 %, rounded up to
+// the next 0.01, so a re-rendered set passes; the renderer's noise alone moves the worst pair
+// of these 16-24 pairs 1.4-2.2x, so a gate is 1.5-1.7x the README's figure (exposure) or the
+// old 0.5 % (colour), never looser than that (tests/data/README.md, "The gates' margins").
+struct LightGate {
+    ranging::Methods methods;
+    double gatePct;
+};
+
+// README: area 0.27 %, stereo 0.28 %, fused 0.26 %; the renderings' worst: area 0.40, stereo
+// 0.43, fused 0.36 (SEED_OFFSET=100000; 200000: 0.33, 0.29, 0.27); the gates 1.6x, 1.7x, 1.5x.
+constexpr LightGate kExposureGates[] = {{ranging::Methods::Area, 0.44},
+                                        {ranging::Methods::Stereo, 0.48},
+                                        {ranging::Methods::All, 0.40}};
+// README: area 0.35 %, stereo 0.21 %, fused 0.26 %; the renderings' worst: area 0.47 and 0.58,
+// stereo 0.30 and 0.46, fused 0.34 and 0.50 (SEED_OFFSET=100000, 200000), so the old 0.5 % stays
+// for all three (1.4x, 2.4x, 1.9x the README's): the lamps' four pairs each are too few for a
+// tighter gate that a re-rendered set passes, and a re-rendered set can fail even this one.
+constexpr LightGate kColourGates[] = {
+    {ranging::Methods::Area, 0.5}, {ranging::Methods::Stereo, 0.5}, {ranging::Methods::All, 0.5}};
+
+TEST(TheExposureFrames, AreOkAndWithinTheirPublishedAccuracyFromPointFourToTwiceTheLight) {
+    for (const auto& [methods, gatePct] : kExposureGates) {
+        SCOPED_TRACE(nameOf(methods));
+        const auto lights = byLight("exposure", "light", methods);
         ASSERT_EQ(lights.size(), 6u);
-        expectEveryPairOkWithinHalfAPercent(lights);
+        expectEveryPairOkWithin(lights, gatePct);
     }
 }
 
 // Under a warm lamp with the white balance fixed the paper turns orange and the pixels the
 // disc's rim half covers pass the red rule: the blob area read 1.2 % near at 2700 K (and fused,
 // `inconsistent`). The area methods range from the sub-pixel edge, which no lamp's colour moves.
-TEST(TheColourFrames, AreOkAndWithinHalfAPercentWithEveryMethodUnderEveryLamp) {
-    for (const ranging::Methods m :
-         {ranging::Methods::Area, ranging::Methods::Stereo, ranging::Methods::All}) {
-        SCOPED_TRACE(nameOf(m));
-        const auto lamps = byLight("colour", "kelvin", m);
+TEST(TheColourFrames, AreOkAndWithinTheirPublishedAccuracyWithEveryMethodUnderEveryLamp) {
+    for (const auto& [methods, gatePct] : kColourGates) {
+        SCOPED_TRACE(nameOf(methods));
+        const auto lamps = byLight("colour", "kelvin", methods);
         ASSERT_EQ(lamps.size(), 4u); // 2700, 4000, 5000 (the balanced white) and 6500 K
-        expectEveryPairOkWithinHalfAPercent(lamps);
+        expectEveryPairOkWithin(lamps, gatePct);
     }
 }
 

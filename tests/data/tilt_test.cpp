@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Gates of issue 16 (tilt) on tests/data/tilt and mixed: area, stereo, fused within 0.5 % to 45
-// deg.
+// deg, the tilt within 1.41 and 1.27 degrees.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -86,12 +86,24 @@ std::pair<double, std::size_t> worstOf(const std::vector<TiltRow>& rows, const s
     return {worst, answered};
 }
 
-// Each area method answers every row, within 0.5 %.
-void expectAreaWithinHalfAPercent(const std::vector<TiltRow>& rows) {
+// The tilt set's gates, near the README's figures (each area method 0.37 %, fused 0.316 %, the
+// tilt within 1.3 degrees): the worst of the renderings (the committed frames and
+// SEED_OFFSET=100000, 200000 of tests/tools/make_datasets.sh, calib and chess_c270 re-rendered too)
+// plus 10 %, rounded up to the next 0.01, but never looser than the old 0.5 %. The tilt: 1.28, 0.93
+// and 1.17 degrees (SEED_OFFSET=200000), so 1.41 (1.1x the README's). The distances:
+// re-rendered, the area methods read 0.67 and 0.62 %, fused 0.48 and 0.51 %, so the README's
+// 0.37 % is the committed frames' luck and the old 0.5 % stays (1.35x and 1.6x the README's): a
+// re-rendered tilt set can fail it, and its figures and this gate must then be measured again
+// (tests/data/README.md, "The gates' margins").
+constexpr double kTiltAreaPct = 0.5, kTiltFusedPct = 0.5;
+constexpr double kTiltDeg = 1.41;
+
+// Each area method answers every row, within `gatePct`.
+void expectAreaWithin(const std::vector<TiltRow>& rows, double gatePct) {
     for (const char* method : {"pinhole_left", "pinhole_right"}) {
         const auto [worst, answered] = worstOf(rows, method);
         EXPECT_EQ(answered, rows.size()) << method;
-        EXPECT_LE(worst, 0.5) << method;
+        EXPECT_LE(worst, gatePct) << method;
     }
 }
 
@@ -111,16 +123,16 @@ double expectEveryPairOk(const std::vector<TiltRow>& rows) {
     return fused;
 }
 
-// Each row says its tilt, within 2 degrees of the true total tilt. The sets' jitter turns each
+// Each row says its tilt, within `gateDeg` of the true total tilt. The sets' jitter turns each
 // disc by a further 0.5 degrees (one sigma) about each axis.
-void expectTiltWithinTwoDegrees(const std::vector<TiltRow>& rows) {
+void expectTiltWithin(const std::vector<TiltRow>& rows, double gateDeg) {
     double worst = 0;
     for (const TiltRow& r : rows) {
         ASSERT_TRUE(r.pair.tiltDeg) << r.actualCm << " cm " << r.yawDeg << "/" << r.pitchDeg;
         worst = std::max(worst, std::abs(*r.pair.tiltDeg - r.tiltDeg()));
     }
     std::cout << "tilt: worst error " << worst << " degrees over " << rows.size() << " pairs\n";
-    EXPECT_LE(worst, 2.0);
+    EXPECT_LE(worst, gateDeg);
 }
 
 TEST(TheTiltSet, TurnsTheDiscUpToFortyFiveDegreesAboutBothAxes) {
@@ -135,22 +147,22 @@ TEST(TheTiltSet, TurnsTheDiscUpToFortyFiveDegreesAboutBothAxes) {
     EXPECT_EQ(maxPitch, 45);
 }
 
-TEST(AreaMethodsOnATiltedDisc, AreWithinHalfAPercentUpToFortyFiveDegrees) {
-    expectAreaWithinHalfAPercent(measureTilt(ranging::Methods::Area));
+TEST(AreaMethodsOnATiltedDisc, AreWithinTheirPublishedAccuracyUpToFortyFiveDegrees) {
+    expectAreaWithin(measureTilt(ranging::Methods::Area), kTiltAreaPct);
 }
 
-TEST(FusedMethodsOnATiltedDisc, AreOkWithinHalfAPercentAndNoWorseThanTheBestMethod) {
+TEST(FusedMethodsOnATiltedDisc, AreOkWithinTheirPublishedAccuracyAndNoWorseThanTheBestMethod) {
     const std::vector<TiltRow> rows = measureTilt(ranging::Methods::All);
     const double fused = expectEveryPairOk(rows);
-    EXPECT_LE(fused, 0.5);
+    EXPECT_LE(fused, kTiltFusedPct);
     double best = 1e9;
     for (const char* method : {"pinhole_left", "pinhole_right", "stereo"})
         best = std::min(best, worstOf(rows, method).first);
     EXPECT_LE(fused, best);
 }
 
-TEST(TheTiltOfADisc, IsEstimatedWithinTwoDegrees) {
-    expectTiltWithinTwoDegrees(measureTilt(ranging::Methods::All));
+TEST(TheTiltOfADisc, IsEstimatedWithinItsPublishedAccuracy) {
+    expectTiltWithin(measureTilt(ranging::Methods::All), kTiltDeg);
 }
 
 TEST(ADiscTurnedBeyondMaxTilt, IsTooTiltedWithItsDistanceKept) {
@@ -191,6 +203,11 @@ TEST(AreaMethodsWithoutIntrinsics, DoNotSeeTheTilt) {
 // 0.9 % far; held within 1 %. Fused, which then leans on stereo (kClippedEdgeUncertainty), is
 // held to 0.5 %. When the area methods are fixed, raise kStrictUpToLight to 2.0.
 constexpr double kStrictUpToLight = 1.4;
+// The mixed set's tilt, README within 1.2 degrees (gated light) and 0.9 (bright): the committed
+// frames 1.15 and 0.94, SEED_OFFSET=100000 0.87 and 0.96, so 1.27 (10 % over the worst). Its
+// distance gates stay 0.5 and 1 %, 1.04-1.2x the README's figures (re-rendered: fused 0.47 and
+// 0.36 %, area 0.49 % in its span, 1.05 % at twice the light).
+constexpr double kMixedTiltDeg = 1.27;
 
 enum class Lighting { Gated, Bright };
 
@@ -257,7 +274,7 @@ TEST(TheMixedSetInTheGatedLight, IsOkWithAreaAndFusedWithinHalfAPercentAndItsTil
     const std::vector<TiltRow> rows = mixedRows(ranging::Methods::All, Lighting::Gated);
     EXPECT_EQ(rows.size(), 22u); // 16 at 5000-6500 K, 6 under warm lamps (2700, 4000 K)
     EXPECT_LE(expectEveryPairOk(rows), 0.5);
-    expectTiltWithinTwoDegrees(rows);
+    expectTiltWithin(rows, kMixedTiltDeg);
     // Each area method's own distance (as with --methods area). Outside the calibrated span
     // (26.25-48.75 cm) the fused reading leaves the area methods out, and the fused gate above
     // holds those pairs (at 25 cm, -30/20, 0.58-0.65 %: the jitter put that disc 1.2 mm
@@ -278,7 +295,7 @@ TEST(TheMixedSetInBrightLight, IsOkFusedWithinHalfAPercentAndTheAreaMethodsWithi
     EXPECT_LE(worstOf(rows, "stereo").first, 0.5);
     for (const char* method : {"pinhole_left", "pinhole_right"})
         EXPECT_LE(worstOf(rows, method).first, 1.0) << method;
-    expectTiltWithinTwoDegrees(rows);
+    expectTiltWithin(rows, kMixedTiltDeg);
 }
 
 } // namespace

@@ -2,6 +2,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # Regenerates the recorded-frame datasets in tests/data/ with the stereo scene renderer.
 # Usage: tests/tools/make_datasets.sh [NAME...]   (default: all of them; BUILD_DIR=build)
+# DATA_DIR=DIR writes the folders there instead of tests/data; SEED_OFFSET=K adds K to every
+# frame's renderer seed (the manifests keep the committed seeds), so the same scenes come out
+# with other noise and jitter: how the data tests' margins were chosen (tests/data/README.md).
 # Names: sample exp1 exp2 exp3 exp4 exp5 negatives calib calib_mixed chess (chess_c270 and
 # chess_mixed) stereo (stereo_c270 and stereo_mixed) board exposure colour red_things tilt
 # mixed. Same script, same bytes.
@@ -12,9 +15,26 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
     cmake -S . -B "$build" >/dev/null
 fi
 cmake --build "$build" -j2 --target render_stereo_scene rangefinder >/dev/null
-render=$build/tests/tools/render_stereo/render_stereo_scene
+renderer=$build/tests/tools/render_stereo/render_stereo_scene
 rangefinder=$build/app/cli/rangefinder
-data=tests/data
+data=${DATA_DIR:-tests/data}
+seed_offset=${SEED_OFFSET:-0}
+
+# render_shifted ARGS...: the renderer with its --seed shifted by SEED_OFFSET.
+render_shifted() {
+    local args=()
+    while [[ $# -gt 0 ]]; do
+        if [[ $1 == --seed ]]; then
+            args+=(--seed "$(($2 + seed_offset))")
+            shift 2
+        else
+            args+=("$1")
+            shift
+        fi
+    done
+    "$renderer" "${args[@]}"
+}
+render=render_shifted
 
 # The thesis' distances (Tables 4.1-4.15), and distances between them for calibration only.
 thesis_distances="25.0 27.5 30.0 32.5 35.0 37.5 40.0 42.5 45.0 47.5 50.0"
