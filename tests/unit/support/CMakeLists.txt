@@ -5,6 +5,9 @@ add_library(rangefinder_test_support synth.cpp temp_dir.cpp child_process.cpp
             reference_detector.cpp detection_diff.cpp)
 target_link_libraries(rangefinder_test_support PUBLIC rangefinder_vision
     rangefinder_frame_convert opencv_core opencv_imgproc)
+# Built as the vision library is (app/vision/CMakeLists.txt): no multiply-add contraction, so
+# the reference and the product agree to the bit on arm64 too.
+set_source_files_properties(reference_detector.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # A disc turned in front of an ideal rig (exact edges), for the pose tests and the ranging
 # benchmark.
