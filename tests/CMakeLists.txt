@@ -7,6 +7,11 @@ find_package(OpenCV 4.6 REQUIRED COMPONENTS imgcodecs)
 include(GoogleTest)
 
 set(RANGEFINDER_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# A test that checks a program's output checks its exit status too: `COMMAND
+# ${RANGEFINDER_EXPECT_RUN} --status N --output REGEX -- PROGRAM...` (tools/expect_run.sh), never
+# PASS_REGULAR_EXPRESSION alone, which ignores the status. A cross build puts
+# ${CMAKE_CROSSCOMPILING_EMULATOR} before PROGRAM: ctest adds it only to a target's own command.
+set(RANGEFINDER_EXPECT_RUN ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_run.sh)
 
 # The tests see the whole tests/ tree (`#include "tests/unit/support/synth.h"`), and the
 # product's headers only through the libraries they link, as the product does.

@@ -22,10 +22,14 @@ add_test(NAME history_kill_loop_loses_no_committed_reading
 set_tests_properties(history_kill_loop_loses_no_committed_reading PROPERTIES
     LABELS "unit;durability")
 
-# The negative control: a writer that reports ids before committing them must be caught.
+# The negative control: a writer that reports ids before committing them must be caught, and
+# the loss must be the only fault (kill_loop's exit status 3), not a writer that never ran.
 set(lying_db ${CMAKE_CURRENT_BINARY_DIR}/kill_loop_lying.db)
 add_test(NAME history_kill_loop_catches_a_writer_that_reports_too_early
-         COMMAND kill_loop --fresh --db ${lying_db} --kills 15 --min-ms 50 --max-ms 200 --seed 7
+         COMMAND ${RANGEFINDER_EXPECT_RUN} --status 3
+                 --output [[^kill_loop: kills=15 committed=[1-9][0-9]* found=[0-9]+ lost=[1-9][0-9]* .*integrity_failures=0 ]]
+                 -- ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:kill_loop>
+                 --fresh --db ${lying_db} --kills 15 --min-ms 50 --max-ms 200 --seed 7
                  -- $<TARGET_FILE:history_append_loop> --db ${lying_db} --report-before-commit)
 set_tests_properties(history_kill_loop_catches_a_writer_that_reports_too_early PROPERTIES
-    LABELS "unit;durability" PASS_REGULAR_EXPRESSION "lost=[1-9]")
+    LABELS "unit;durability")

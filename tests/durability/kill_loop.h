@@ -35,8 +35,12 @@ struct KillLoopResult {
     int integrityFailures = 0;         // reopenings whose integrity_check was not ok
     std::vector<std::string> problems; // writer exits on its own, open errors, ...
 
-    bool ok(const KillLoopOptions& options) const {
-        return kills == options.kills && committed > 0 && lost == 0 && integrityFailures == 0 &&
+    bool ok(const KillLoopOptions& options) const { return lost == 0 && soundRun(options); }
+    // Ids were lost, and that is the only fault: what a negative control expects.
+    bool onlyLost(const KillLoopOptions& options) const { return lost > 0 && soundRun(options); }
+    // Every kill landed on a running writer, it committed something, no reopening failed.
+    bool soundRun(const KillLoopOptions& options) const {
+        return kills == options.kills && committed > 0 && integrityFailures == 0 &&
                problems.empty();
     }
 };

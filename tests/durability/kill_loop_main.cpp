@@ -3,17 +3,24 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <system_error>
 
 #include <CLI/CLI.hpp>
 
 #include "tests/durability/kill_loop.h"
+
+// The exit status when committed ids were lost and every other check passed (a negative
+// control expects it); 1 is any other failure, 2 a usage error.
+constexpr int kOnlyLost = 3;
 
 int main(int argc, char** argv) {
     rangefinder::test::KillLoopOptions opt;
     bool fresh = false;
     CLI::App app{"Kills a history writer with SIGKILL at random moments and checks that every "
                  "id it reported on fd 3 ($RANGEFINDER_COMMITTED_FD) is still in the database "
-                 "and that PRAGMA integrity_check is ok."};
+                 "and that PRAGMA integrity_check is ok. Exit status 0: nothing lost and every "
+                 "check passed; 3: committed ids lost, every other check passed; 1: any other "
+                 "failure; 2: usage."};
     app.name("kill_loop");
     app.add_option("--db", opt.db, "The history database the writer writes")->required();
     app.add_option("--kills", opt.kills, "How many times to kill it")->check(CLI::Range(1, 100000));
@@ -34,6 +41,14 @@ int main(int argc, char** argv) {
     if (fresh)
         for (const char* suffix : {"", "-wal", "-shm"})
             std::filesystem::remove(opt.db.string() + suffix);
+    // The writer's folder exists before it starts, as a service's state directory does: a kill
+    // before the writer made it must not leave the harness unable to reopen the database.
+    const std::filesystem::path folder = opt.db.parent_path();
+    if (std::error_code e;
+        !folder.empty() && !std::filesystem::create_directories(folder, e) && e) {
+        std::cerr << "kill_loop: cannot make " << folder.string() << ": " << e.message() << "\n";
+        return 1;
+    }
 
     const auto r = rangefinder::test::runKillLoop(opt, std::cerr);
     for (const std::string& p : r.problems)
@@ -41,5 +56,7 @@ int main(int argc, char** argv) {
     std::cout << "kill_loop: kills=" << r.kills << " committed=" << r.committed
               << " found=" << r.found << " lost=" << r.lost << " rows=" << r.rows
               << " integrity_failures=" << r.integrityFailures << " seed=" << opt.seed << "\n";
-    return r.ok(opt) ? 0 : 1;
+    if (r.ok(opt))
+        return 0;
+    return r.onlyLost(opt) ? kOnlyLost : 1;
 }

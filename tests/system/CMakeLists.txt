@@ -57,12 +57,16 @@ add_test(NAME system_power_cut
                  --cycles 4 --budget 240)
 set_tests_properties(system_power_cut PROPERTIES LABELS "system;durability" TIMEOUT 300
                      RUN_SERIAL TRUE FIXTURES_REQUIRED rig_artefacts)
+# Its exit status is 1 for the loss; no "FAIL" line may say it failed for another reason (no
+# commit, no check after the cut), and its summary must count commits and the loss.
 add_test(NAME system_power_cut_catches_unsynced_commits
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/power_cut.sh --build-dir ${PROJECT_BINARY_DIR}
+         COMMAND ${RANGEFINDER_EXPECT_RUN} --status 1
+                 --output [[^power-cut: cycles=1 committed=[1-9][0-9]* found=[0-9]+ lost=[1-9][0-9]* ]]
+                 --reject [[^power-cut: FAIL]]
+                 -- ${CMAKE_CURRENT_SOURCE_DIR}/power_cut.sh --build-dir ${PROJECT_BINARY_DIR}
                  --cycles 1 --no-fsync --budget 120)
 set_tests_properties(system_power_cut_catches_unsynced_commits PROPERTIES
-    LABELS "system;durability" TIMEOUT 150 RUN_SERIAL TRUE FIXTURES_REQUIRED rig_artefacts
-    PASS_REGULAR_EXPRESSION "lost=[1-9]")
+    LABELS "system;durability" TIMEOUT 150 RUN_SERIAL TRUE FIXTURES_REQUIRED rig_artefacts)
 
 # The arm64 guest (arm64/boot.sh, label system_arm64): Debian 12 arm64 booted with systemd
 # under TCG installs the arm64 package (tests/packaging's fixture deb_arm64, in deb/) and runs

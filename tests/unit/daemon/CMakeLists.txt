@@ -15,10 +15,14 @@ target_compile_definitions(daemon_process_test PRIVATE
 add_dependencies(daemon_process_test rangefinderd)
 
 # The kill -9 loop against the daemon itself: a press every 30 ms, killed at random moments.
+# kill_loop exits 0 only when all 30 kills landed on a running daemon, it committed readings,
+# none was lost and every integrity_check was ok; its summary line must say so too.
 add_test(NAME daemon_kill_loop
-         COMMAND kill_loop --fresh --db ${CMAKE_CURRENT_BINARY_DIR}/kill/history.db --kills 30
+         COMMAND ${RANGEFINDER_EXPECT_RUN} --status 0
+                 --output [[^kill_loop: kills=30 committed=[1-9][0-9]* found=[0-9]+ lost=0 rows=[0-9]+ integrity_failures=0 ]]
+                 -- ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:kill_loop>
+                 --fresh --db ${CMAKE_CURRENT_BINARY_DIR}/kill/history.db --kills 30
                  --min-ms 0 --max-ms 600 --
                  $<TARGET_FILE:rangefinderd> --demo ${RANGEFINDER_TEST_DATA_DIR}/sample
                  --state-dir ${CMAKE_CURRENT_BINARY_DIR}/kill --soak-ms 30)
-set_tests_properties(daemon_kill_loop PROPERTIES LABELS "durability"
-    PASS_REGULAR_EXPRESSION "lost=0 " TIMEOUT 300)
+set_tests_properties(daemon_kill_loop PROPERTIES LABELS "durability" TIMEOUT 300)
