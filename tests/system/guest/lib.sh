@@ -811,8 +811,9 @@ rig_feed_both() {
 }
 
 # rig_daemon_press [HOLD-SECONDS]: presses the trigger (gpio-sim) for HOLD s (0.1) and waits up
-# to 20 s for the daemon's reading line. Then RIG_READING is that line, RIG_DISTANCE its
-# distance (empty without one), RIG_PRESS_TRACE the trace from just before the press, and the
+# to 20 s for the daemon's reading line. Then RIG_READING is that line, RIG_STATUS its status
+# word (ok, out_of_range, ...; empty without a line), RIG_DISTANCE its distance (empty without
+# one), RIG_PRESS_TRACE the trace from just before the press, and the
 # press's two latency figures are printed and kept in $RIG_OUT/latency.txt: the kernel's, from
 # the trigger's edge interrupt to the last LCD byte (trace timestamps), and the daemon's own
 # ("latency X ms" in its line: the edge event's timestamp to the end of its LCD update).
@@ -825,12 +826,15 @@ rig_daemon_press() {
     rig_trace_mark "$mark"
     rig_press_for "$hold"
     RIG_READING=
+    RIG_STATUS=
     RIG_DISTANCE=
     if ! rig_wait_until 20 rig_line_after "$RIG_DAEMON_LOG" "$from" 'Appliance: reading ' RIG_READING; then
         echo "  press $n: no reading logged within 20 s"
         return 1
     fi
-    # shellcheck disable=SC2034 # RIG_DISTANCE: for the scenarios
+    # shellcheck disable=SC2034 # RIG_STATUS, RIG_DISTANCE: for the scenarios
+    [[ $RIG_READING =~ reading\ ([a-z_]+) ]] && RIG_STATUS=${BASH_REMATCH[1]}
+    # shellcheck disable=SC2034
     [[ $RIG_READING =~ reading\ [a-z_]+\ ([0-9.]+)\ cm ]] && RIG_DISTANCE=${BASH_REMATCH[1]}
     RIG_PRESS_TRACE=$RIG_SCENARIO_DIR/press-$n.trace
     rig_trace_since "$mark" "$RIG_PRESS_TRACE"

@@ -10,7 +10,8 @@ logged=()
 for cm in 30.0 45.0; do
     rig_check "the cameras see exp2's $cm cm pairs" rig_feed_both --rows actual_cm=$cm tests/data/exp2
     rig_check "a press gives a reading" rig_daemon_press
-    rig_check "the reading is ok" test "${RIG_DISTANCE:+ok}" = ok
+    rig_check "the reading is ok (${RIG_STATUS:-none}, ${RIG_DISTANCE:-no} cm)" \
+        test "${RIG_STATUS:-none}" = ok
     logged+=("${RIG_DISTANCE:-none}")
     rig_daemon_screen "$RIG_SCENARIO_DIR/screen-$cm.txt"
     row0=$(rig_screen_row "$RIG_SCENARIO_DIR/screen-$cm.txt" 0)

@@ -13,7 +13,8 @@ rig_check "i2c-stub unloads while the daemon runs (it holds no $bus between upda
 rig_check "$bus is gone" test ! -e "$bus"
 rig_daemon_mark
 rig_check "a press still gives a reading" rig_daemon_press
-rig_check "it is ok (${RIG_DISTANCE:-none})" rig_within "${RIG_DISTANCE:-0}" 40.0 1.5
+rig_check "it is ok (${RIG_STATUS:-none})" test "${RIG_STATUS:-none}" = ok
+rig_check "40 cm within 1.5 % (${RIG_DISTANCE:-none})" rig_within "${RIG_DISTANCE:-0}" 40.0 1.5
 rig_check "the daemon logs the LCD/I2C error" rig_daemon_wait_for "Lcd: LCD/I2C error: hd44780 $bus" 5
 rig_check "the daemon is alive" rig_alive shared-daemon
 rig_trace_mark "$RIG_SCENARIO_NAME reload"

@@ -8,7 +8,7 @@ rig_check "the service is up (active, running: READY=1 came)" a64_ready
 rig_check "the cameras see exp2's 30 cm pairs" rig_feed_both --rows actual_cm=30.0 tests/data/exp2
 rig_daemon_settle
 rig_check "a press gives a reading" rig_daemon_press
-rig_check "the reading is ok" test "${RIG_DISTANCE:+ok}" = ok
+rig_check "the reading is ok (${RIG_STATUS:-none}, ${RIG_DISTANCE:-no} cm)" test "${RIG_STATUS:-none}" = ok
 rig_daemon_screen "$RIG_SCENARIO_DIR/screen.txt"
 row0=$(rig_screen_row "$RIG_SCENARIO_DIR/screen.txt" 0)
 row1=$(rig_screen_row "$RIG_SCENARIO_DIR/screen.txt" 1)
