@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Tests of the custom glyphs: valid CGRAM slots and 5-pixel rows.
+// Tests of the custom glyphs: valid CGRAM slots, 5-pixel rows, one bitmap for each code.
 #include <set>
 
 #include <gtest/gtest.h>
@@ -12,14 +12,16 @@ namespace {
 TEST(EveryGlyph, FitsACgramSlotAndFivePixelRows) {
     std::set<char> codes;
     for (const Glyph& g : glyphs()) {
-        EXPECT_GE(g.code, 0);
+        EXPECT_GE(g.code, 1); // 0x00 is avoided: a line stays a C string
         EXPECT_LE(g.code, 7);
         EXPECT_TRUE(codes.insert(g.code).second) << int(g.code);
         for (const auto row : g.rows)
             EXPECT_LT(row, 0x20);
         EXPECT_FALSE(g.fallback.empty());
     }
-    EXPECT_LE(codes.size(), 8u);
+    // Every glyph code the screens put in a line is loaded (a missing one would show whatever
+    // the display's CGRAM held), and no other.
+    EXPECT_EQ(codes, (std::set<char>{kPlusMinus, kCamera, kSaved, kUnsaved, kContinuous, kUnsent}));
 }
 
 TEST(ThePlusMinusGlyph, IsAPlusOverABar) {
