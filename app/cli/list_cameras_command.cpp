@@ -110,7 +110,8 @@ void addListCamerasCommand(CLI::App& app, Action& action) {
         "list-cameras", "List the V4L2 cameras with their stable names (by-id, by-path, USB port)");
     cmd->add_flag("--json", *json, "One JSON object per camera (JSON Lines)");
     cmd->footer("Any of a camera's names can be the device setting: the /dev/v4l links and the "
-                "usb: port survive reboots and replugs, /dev/videoN may not.");
+                "usb: port survive reboots and replugs, /dev/videoN may not.\nExit codes: 0 "
+                "listed (also when there are none), 2 usage.");
     cmd->callback([json, &action] {
         action = [json](Streams io) {
             // libcamera also sees UVC cameras: those show up in both lists.

@@ -478,16 +478,32 @@ TEST(ConfigCheck, RefusesADeepKeyAndAFolderWith78) {
 
 // ---- help ------------------------------------------------------------------------------
 
+// The subcommands the parser lists in the top-level help (its "Subcommands:" section).
+std::vector<std::string> listedSubcommands(const std::string& help) {
+    std::istringstream lines(help.substr(help.find("Subcommands:") + 1));
+    std::vector<std::string> names;
+    std::string line;
+    std::getline(lines, line); // the heading
+    while (std::getline(lines, line) && line.starts_with("  "))
+        names.push_back(line.substr(2, line.find(' ', 2) - 2));
+    return names;
+}
+
 TEST(EverySubcommand, HasHelp) {
-    for (const char* cmd : {"solve", "measure", "config"}) {
-        const Outcome r = rangefinder({cmd, "--help"});
-        EXPECT_EQ(r.code, 0) << cmd;
-        EXPECT_THAT(r.out, HasSubstr("Usage")) << cmd;
-        EXPECT_THAT(r.out, HasSubstr("Exit codes")) << cmd;
-    }
     const Outcome top = rangefinder({"--help"});
     EXPECT_EQ(top.code, 0);
-    EXPECT_THAT(top.out, HasSubstr("measure"));
+    const std::vector<std::string> names = listedSubcommands(top.out);
+    // The contract's ten (CONTRIBUTING.md), as the parser lists them: none added unseen.
+    EXPECT_THAT(names, ::testing::ElementsAre("solve", "measure", "config", "press", "list-cameras",
+                                              "history", "report", "calibrate", "calibrate-stereo",
+                                              "record"))
+        << top.out;
+    for (const std::string& cmd : names) {
+        const Outcome r = rangefinder({cmd, "--help"});
+        EXPECT_EQ(r.code, 0) << cmd;
+        EXPECT_THAT(r.out, HasSubstr("Usage: rangefinder " + cmd + " ")) << cmd;
+        EXPECT_THAT(r.out, HasSubstr("Exit codes")) << cmd;
+    }
 }
 
 TEST(AnUnknownSubcommand, IsAUsageError) {
