@@ -26,3 +26,21 @@ add_test(NAME daemon_kill_loop
                  $<TARGET_FILE:rangefinderd> --demo ${RANGEFINDER_TEST_DATA_DIR}/sample
                  --state-dir ${CMAKE_CURRENT_BINARY_DIR}/kill --soak-ms 30)
 set_tests_properties(daemon_kill_loop PROPERTIES LABELS "durability" TIMEOUT 300)
+
+# The README's demo (`rangefinderd --demo tests/data/demo`: exp2's 35 cm pairs replayed) without
+# a terminal presses once, prints the result screen and exits 0. The reading must be ok and
+# within the README's accuracy figure for exp2 (max 1.11 %: 34.61-35.39 cm; the LCD rounds to
+# 34.6-35.4), over the thesis' ten pairs. The patient press settings let qemu-user (the arm64
+# package's tests, about a pair a second) take its ten pairs too.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/demo/patient.toml
+     "[measure]\nring_max_age_ms = 60000\ntimeout_ms = 60000\n")
+add_test(NAME daemon_demo_reads_35_cm_within_the_readme_figure
+         COMMAND ${RANGEFINDER_EXPECT_RUN} --status 0
+                 --output [[Appliance: reading ok (34\.(6[1-9]|[7-9][0-9])|35\.([0-2][0-9]|3[0-9])) cm .* n=10/10 ]]
+                 --output [[^\|(34\.[6-9]|35\.[0-4]) cm +✓\|$]]
+                 --output [[^\|±[0-9]+\.[0-9]+ +n=10\|$]]
+                 -- ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:rangefinderd>
+                 --demo ${RANGEFINDER_TEST_DATA_DIR}/demo --state-dir ${CMAKE_CURRENT_BINARY_DIR}/demo
+                 --config ${CMAKE_CURRENT_BINARY_DIR}/demo/patient.toml)
+set_tests_properties(daemon_demo_reads_35_cm_within_the_readme_figure PROPERTIES LABELS unit
+                     TIMEOUT 120)
