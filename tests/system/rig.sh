@@ -10,7 +10,8 @@
 # default is every scenario, in name order. --timeout bounds the guest (default 270 s),
 # --budget the whole run including the builds (the guest gets what is left), --scenario-timeout
 # each scenario (60 s). --prepare only builds the cached artefacts (kernel image, gpio-sim,
-# initramfs) and exits. Exit status 0 only when no scenario failed (SKIP is not a failure).
+# initramfs) and exits. Exit status 0 only when every scenario passed or was skipped on purpose
+# (rig_skip_expected, "SKIP name: expected: why"): any other SKIP fails the run.
 set -euo pipefail
 # Physical paths (pwd -P): the guest finds the host's folders at their real paths.
 here=$(cd "$(dirname "$0")" && pwd -P)
@@ -32,7 +33,7 @@ while [ $# -gt 0 ]; do
     --smp) smp=$2; shift 2 ;;
     --list) list=1; shift ;;
     --prepare) prepare=1; shift ;;
-    -h | --help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "rig: unknown option $1" >&2; exit 2 ;;
     *) patterns+=("$1"); shift ;;
     esac
@@ -163,11 +164,13 @@ fi
 passed=0
 failed=0
 skipped=0
+expected=0
 for f in "${scenarios[@]}"; do
     name=$(basename "$f" .sh)
     line=$(grep -E "^(PASS|FAIL|SKIP) $name( |$)" "$results" 2>/dev/null | tail -n1 || true)
     case $line in
     PASS*) passed=$((passed + 1)) ;;
+    SKIP*": expected: "*) skipped=$((skipped + 1)) expected=$((expected + 1)) ;;
     SKIP*) skipped=$((skipped + 1)) ;;
     FAIL*) failed=$((failed + 1)) ;;
     *) line="FAIL $name (no result: the guest stopped before it)"; failed=$((failed + 1)) ;;
@@ -175,6 +178,12 @@ for f in "${scenarios[@]}"; do
     echo "rig: $line"
 done
 [ $failed -eq 0 ] || status=1
+if [ $skipped -gt $expected ]; then
+    echo "rig: FAIL $((skipped - expected)) scenario(s) skipped: a skip is not a pass (one that does not apply here says why with rig_skip_expected)"
+    status=1
+fi
 grep -hE '^rig-(timing|latency)' "$results" 2>/dev/null | sed 's/^/rig: /' || true
-echo "rig: $passed passed, $failed failed, $skipped skipped"
+summary="$passed passed, $failed failed, $skipped skipped"
+[ $expected -eq 0 ] || summary="$summary ($expected of them expected)"
+echo "rig: $summary"
 exit $status

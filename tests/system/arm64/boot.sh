@@ -12,7 +12,8 @@
 # always runs last when chosen). --prepare only builds the cached artefacts. --timeout bounds the guest (900 s),
 # --budget the whole run (the guest gets what is left). --negative-control mask masks the
 # unit before the install, so the package cannot start the service: the run must fail.
-# Exit status 0 only when every scenario passed and the guest powered off by itself.
+# Exit status 0 only when every scenario passed (or was skipped on purpose: rig_skip_expected)
+# and the guest powered off by itself.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source_dir=$(cd "$here/../../.." && pwd)
@@ -35,7 +36,7 @@ while [ $# -gt 0 ]; do
     --smp) smp=$2; shift 2 ;;
     --prepare) prepare=1; shift ;;
     --negative-control) negative=$2; shift 2 ;;
-    -h | --help) sed -n '3,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '3,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "arm64: unknown option $1" >&2; exit 2 ;;
     *) patterns+=("$1"); shift ;;
     esac
@@ -200,6 +201,7 @@ fi
 passed=0
 failed=0
 skipped=0
+expected=0
 for f in "${scenarios[@]}" ${poweroff:+"$poweroff"}; do
     name=$(basename "$f" .sh)
     line=$(grep -E "^(PASS|FAIL|SKIP) $name( |$)" "$results" 2>/dev/null | tail -n1 || true)
@@ -214,6 +216,7 @@ for f in "${scenarios[@]}" ${poweroff:+"$poweroff"}; do
     fi
     case $line in
     PASS*) passed=$((passed + 1)) ;;
+    SKIP*": expected: "*) skipped=$((skipped + 1)) expected=$((expected + 1)) ;;
     SKIP*) skipped=$((skipped + 1)) ;;
     FAIL*) failed=$((failed + 1)) ;;
     *) line="FAIL $name (no result: the guest stopped before it)"; failed=$((failed + 1)) ;;
@@ -221,7 +224,13 @@ for f in "${scenarios[@]}" ${poweroff:+"$poweroff"}; do
     echo "arm64: $line"
 done
 [ $failed -eq 0 ] || status=1
+if [ $skipped -gt $expected ]; then
+    echo "arm64: FAIL $((skipped - expected)) scenario(s) skipped: a skip is not a pass (one that does not apply here says why with rig_skip_expected)"
+    status=1
+fi
 grep -hE '^rig-(timing|latency)' "$results" 2>/dev/null | sed 's/^/arm64: /' || true
 echo "arm64: QEMU $qemu_s s from start to power-off"
-echo "arm64: $passed passed, $failed failed, $skipped skipped"
+summary="$passed passed, $failed failed, $skipped skipped"
+[ $expected -eq 0 ] || summary="$summary ($expected of them expected)"
+echo "arm64: $summary"
 exit $status

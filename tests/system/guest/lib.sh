@@ -57,11 +57,18 @@ rig_check() {
 }
 # rig_fail DESCRIPTION: records a failure without a command.
 rig_fail() { rig_check "$1" false; }
-# rig_skip REASON: ends the scenario as SKIP (e.g. what it needs is not built yet).
+# rig_skip REASON: ends the scenario as SKIP because something it needs is missing (e.g. not
+# built): a skip is not a pass, so the rig's run fails (rig.sh, arm64/boot.sh).
 rig_skip() {
     echo "$1" >"${RIG_SCENARIO_DIR:-/tmp}/skipped"
     echo "  SKIP: $1"
     exit 77
+}
+# rig_skip_expected REASON: ends the scenario as a skip on purpose (it does not apply here, and
+# REASON says why): reported as "SKIP name (T s): expected: REASON", and the run does not fail.
+rig_skip_expected() {
+    : >"${RIG_SCENARIO_DIR:-/tmp}/skip-expected"
+    rig_skip "$1"
 }
 
 # rig_wait_until SECONDS COMMAND...: polls the command every 50 ms until it succeeds.

@@ -1,7 +1,7 @@
 #!/bin/bash
 # SPDX-License-Identifier: Apache-2.0
 # The kernel rig's guest program (run by /init in the chroot of the host root): prepares the
-# devices once, then runs each scenario in turn with a timeout, writing PASS/FAIL lines to
+# devices once, then runs each scenario in turn with a timeout, writing PASS/FAIL/SKIP lines to
 # $RIG_OUT/results.txt and each scenario's output to $RIG_OUT/<scenario>/.
 set -u
 # shellcheck disable=SC1091 # written by rig.sh for each run; /init exported RIG_OUT
@@ -63,6 +63,7 @@ for s in $RIG_SCENARIOS; do
             reason="timed out after $RIG_SCENARIO_TIMEOUT s"
         elif [ "$rc" -eq 77 ] && [ -s "$RIG_SCENARIO_DIR/skipped" ]; then
             skip=$(head -n1 "$RIG_SCENARIO_DIR/skipped")
+            [ ! -e "$RIG_SCENARIO_DIR/skip-expected" ] || skip="expected: $skip"
         elif [ -s "$RIG_SCENARIO_DIR/failed-checks" ]; then
             reason="$(head -n1 "$RIG_SCENARIO_DIR/failed-checks")"
             n=$(wc -l <"$RIG_SCENARIO_DIR/failed-checks")
