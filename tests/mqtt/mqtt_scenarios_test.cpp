@@ -2,8 +2,9 @@
 // rangefinderd against a real Mosquitto: a press's message equals its history row; retained
 // discovery and online; offline on a clean stop and as the will on kill -9; 500 readings
 // taken with the broker down all arrive in order; 20 kill -9s while a backlog drains lose
-// nothing; a device writing another's topics is refused and says so; a broker that never
-// answers leaves the press latency as it was.
+// nothing and resend no more than the pump had unmarked; a device writing another's topics is
+// refused and says so; a broker that never answers leaves the press latency as it was. The
+// steps wait for their events with generous deadlines, not for fixed times.
 #include <algorithm>
 #include <random>
 #include <regex>
@@ -17,6 +18,7 @@
 
 #include "app/history/history.h"
 #include "app/history/history_json.h"
+#include "app/telemetry/outbox_pump.h"
 #include "drivers/gpio/control_socket.h"
 #include "drivers/gpio/synthetic_press.h"
 #include "tests/tools/broker/broker.h"
@@ -35,6 +37,36 @@ using test::Message;
 constexpr const char* kReading = "rangefinder/dev1/reading";
 constexpr const char* kStatus = "rangefinder/dev1/status";
 constexpr const char* kDiscovery = "homeassistant/sensor/dev1_distance/config";
+// A press waits as long as ten pairs take (as in daemon_process_test): no sleep for the ring.
+constexpr const char* kPatientPress = "[measure]\nring_max_age_ms = 60000\ntimeout_ms = 60000\n";
+
+// Whether `holds` came true within `deadline`, looking every 10 ms.
+bool eventually(const std::function<bool()>& holds, std::chrono::milliseconds deadline) {
+    for (auto end = std::chrono::steady_clock::now() + deadline; !holds();
+         std::this_thread::sleep_for(10ms))
+        if (std::chrono::steady_clock::now() > end)
+            return false;
+    return true;
+}
+
+int count(const std::string& text, const std::string& what) {
+    int n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+        ++n;
+    return n;
+}
+
+// The reading ids of each connection of the daemon, in order: a connection's messages follow
+// its retained "online".
+std::vector<std::vector<std::int64_t>> idsByConnection(const std::vector<Message>& ms) {
+    std::vector<std::vector<std::int64_t>> out;
+    for (const Message& m : ms)
+        if (m.topic == kStatus && m.payload == "online")
+            out.emplace_back();
+        else if (m.topic == kReading && !out.empty())
+            out.back().push_back(Json::parse(m.payload)["id"].get<std::int64_t>());
+    return out;
+}
 
 struct DaemonMqtt {
     DaemonMqtt(int p, std::string d = "dev1", int r = 200, std::string e = "")
@@ -114,12 +146,18 @@ protected:
 TEST_F(Scenario, APressSendsOneMessageEqualToItsHistoryRowAndTheStatusFollowsTheDaemon) {
     broker_.start();
     test::Subscriber sub(broker_.port());
-    auto d = daemon({broker_.port()});
+    auto d = daemon({broker_.port(), "dev1", 200, kPatientPress});
     ASSERT_TRUE(sub.waitFor(lastStatusIs("online"), 20s)) << d->err();
-    std::this_thread::sleep_for(800ms); // ten pairs in the ring
     press();
-    ASSERT_TRUE(sub.waitFor(hasAll(1), 10s)) << d->err();
-    std::this_thread::sleep_for(300ms); // no second message comes
+    ASSERT_TRUE(sub.waitFor(hasAll(1), 60s)) << d->err();
+    // Once its PUBACK is marked the pump never sends it again on this connection.
+    EXPECT_TRUE(eventually(
+        [&] {
+            const auto r = reader().find(1);
+            return r && *r && (*r)->publishedUnixMs;
+        },
+        20s))
+        << d->err();
     const auto messages = sub.on(kReading);
     ASSERT_EQ(messages.size(), 1u);
     Json payload = Json::parse(messages[0].payload);
@@ -134,7 +172,9 @@ TEST_F(Scenario, APressSendsOneMessageEqualToItsHistoryRowAndTheStatusFollowsThe
     ASSERT_TRUE(row->publishedUnixMs) << "marked sent on its PUBACK";
 
     test::Subscriber late(broker_.port()); // what a new subscriber gets: the retained ones
-    ASSERT_TRUE(late.waitFor([](const auto& ms) { return ms.size() >= 2; }, 5s));
+    ASSERT_TRUE(late.waitFor([](const auto& ms) { return ms.size() >= 2; }, 20s));
+    // A third retained message would come in the same burst: a quiet moment to see none (it
+    // can miss one on a slow machine, never fail a good daemon), there is no event to await.
     std::this_thread::sleep_for(200ms);
     ASSERT_EQ(late.messages().size(), 2u);
     for (const Message& m : late.messages())
@@ -185,6 +225,29 @@ TEST_F(Scenario, FiveHundredReadingsTakenWithTheBrokerDownAllArriveInOrder) {
     EXPECT_EQ(reader().unpublishedCount().value(), 0);
 }
 
+// At least once, not "every time" (app/telemetry/README.md): a connection never sends a
+// reading twice, and a new connection resends only what the killed one had not marked: what
+// was in flight (at most `in_flight`) or acknowledged and not yet marked (fewer than a mark
+// batch, plus the acknowledgements one round of the publisher reads before it commits, at
+// most `in_flight` again). The largest number one connection resent.
+std::size_t checkResends(const std::vector<Message>& ms, std::size_t inFlight) {
+    const std::size_t bound = 2 * inFlight + telemetry::PumpSettings{}.markBatch - 1;
+    std::set<std::int64_t> before; // sent on an earlier connection
+    std::size_t worst = 0;
+    for (const auto& connection : idsByConnection(ms)) {
+        std::set<std::int64_t> now;
+        std::size_t resent = 0;
+        for (const std::int64_t id : connection) {
+            EXPECT_TRUE(now.insert(id).second) << "reading " << id << " twice on one connection";
+            resent += before.count(id);
+        }
+        EXPECT_LE(resent, bound) << "resent by one connection, of " << connection.size();
+        worst = std::max(worst, resent);
+        before.insert(now.begin(), now.end());
+    }
+    return worst;
+}
+
 TEST_F(Scenario, KillNineWhileABacklogDrainsLosesNoCommittedReading) {
     constexpr int kKills = 20;
     const DaemonMqtt m{broker_.port(), "dev1", 100, "in_flight = 20\n"};
@@ -198,9 +261,17 @@ TEST_F(Scenario, KillNineWhileABacklogDrainsLosesNoCommittedReading) {
     broker_.start();
     test::Subscriber sub(broker_.port());
     std::mt19937 random(static_cast<unsigned>(std::random_device{}()));
-    std::uniform_int_distribution<int> lifeMs(200, 1200);
+    std::uniform_int_distribution<int> lifeMs(0, 1000);
     for (int k = 0; k < kKills; ++k) {
         auto d = daemon(m, {"--soak-ms", "40"});
+        // Killed while connected, at a random moment of its drain: a daemon killed before it
+        // connects (a slow start on a loaded machine) would test nothing.
+        ASSERT_TRUE(sub.waitFor(
+            [k](const std::vector<Message>& ms) {
+                return idsByConnection(ms).size() > std::size_t(k);
+            },
+            30s))
+            << d->err();
         std::this_thread::sleep_for(std::chrono::milliseconds(lifeMs(random)));
         d->signal(SIGKILL);
         ASSERT_EQ(d->wait(10s), 128 + SIGKILL);
@@ -220,25 +291,27 @@ TEST_F(Scenario, KillNineWhileABacklogDrainsLosesNoCommittedReading) {
     for (std::int64_t id = 1; id <= total; ++id)
         missing += seen.count(id) == 0;
     const std::size_t duplicates = ids.size() - seen.size();
-    std::printf("kill -9: %d kills, %lld committed, %lld missing, %zu duplicates\n", kKills,
-                static_cast<long long>(total), static_cast<long long>(missing), duplicates);
     EXPECT_EQ(missing, 0);
     EXPECT_EQ(reader().unpublishedCount().value(), 0);
-    // At least once, not "every time": a kill resends at most what was in flight or
-    // acknowledged and not yet marked (a window plus a mark batch's worth).
-    EXPECT_LE(duplicates, std::size_t(kKills) * (20 + 64));
+    const std::size_t worst = checkResends(sub.messages(), 20);
+    std::printf("kill -9: %d kills, %lld committed, %lld missing, %zu duplicates, at most %zu "
+                "resent by one connection\n",
+                kKills, static_cast<long long>(total), static_cast<long long>(missing), duplicates,
+                worst);
 }
 
 TEST_F(Scenario, ADeviceWritingAnotherDevicesTopicsIsRefusedAndSaysSo) {
     broker_.start();
     test::Subscriber sub(broker_.port());
-    auto d = daemon({broker_.port(), "dev2"});
+    const int before = count(broker_.log(), "New connection from 127.0.0.1");
+    auto d = daemon({broker_.port(), "dev2", 200, kPatientPress});
     ASSERT_TRUE(waitForSocket(20s)) << d->err();
-    std::this_thread::sleep_for(1s);
     press();
-    for (int i = 0; i < 300 && committed() < 1; ++i)
-        std::this_thread::sleep_for(10ms);
-    std::this_thread::sleep_for(2500ms); // more tries, 1 s apart
+    EXPECT_TRUE(eventually([&] { return committed() >= 1; }, 60s)) << d->err();
+    // Three tries, 1 s apart: the third starts once the second's refusal was handled.
+    EXPECT_TRUE(eventually(
+        [&] { return count(broker_.log(), "New connection from 127.0.0.1") >= before + 3; }, 30s))
+        << broker_.log();
     d->signal(SIGTERM);
     ASSERT_EQ(d->wait(20s), 0);
     EXPECT_THAT(d->err(), HasSubstr("refused the retained status or discovery message: Not "
@@ -277,8 +350,7 @@ TEST_F(Scenario, ABrokerThatNeverAnswersLeavesThePressLatencyAsItWas) {
         std::this_thread::sleep_for(1s);
         for (std::size_t i = 0; i < std::size_t(kPresses); ++i) {
             press(); // the next one once this one is shown: a press while measuring is ignored
-            for (int t = 0; t < 250 && latencies(d->err()).size() <= i; ++t)
-                std::this_thread::sleep_for(20ms);
+            eventually([&] { return latencies(d->err()).size() > i; }, 20s);
             // A socket press is dated one press length (100 ms) before it is reported, and
             // one reported sooner after the last would start after it, in the future.
             std::this_thread::sleep_for(2 * drivers::kShortPressDuration);

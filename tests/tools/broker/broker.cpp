@@ -10,6 +10,7 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -151,7 +152,19 @@ SilentBroker::SilentBroker() {
 }
 
 SilentBroker::~SilentBroker() {
+    for (const int fd : held_)
+        ::close(fd);
     ::close(fd_);
+}
+
+int SilentBroker::connections() {
+    for (pollfd p{fd_, POLLIN, 0}; ::poll(&p, 1, 0) > 0 && (p.revents & POLLIN); p.revents = 0) {
+        const int fd = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC);
+        if (fd < 0)
+            break;
+        held_.push_back(fd);
+    }
+    return static_cast<int>(held_.size());
 }
 
 } // namespace rangefinder::test

@@ -56,11 +56,17 @@ class SilentBroker {
 public:
     SilentBroker();
     ~SilentBroker();
+    SilentBroker(const SilentBroker&) = delete;
+    SilentBroker& operator=(const SilentBroker&) = delete;
     int port() const { return port_; }
+    // The connections made to it so far (each accepted and held open, still unanswered): a
+    // client's tries, for a test to wait on rather than sleep.
+    int connections();
 
 private:
     int fd_ = -1;
     int port_ = 0;
+    std::vector<int> held_;
 };
 
 // A free loopback TCP port (bound and released: another process may take it, rarely).

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // The publisher against a real Mosquitto: what a subscriber receives, the marks in the
 // history, a clean stop's "offline", and each refusal (password, CA, name, ACL) logged once.
+// Each step waits for its event (a message, a mark, a broker's connection) with a generous
+// deadline, never for a fixed time: a loaded machine is slower, not wrong.
+#include <functional>
 #include <thread>
 
 #include <gmock/gmock.h>
@@ -26,6 +29,22 @@ int count(const std::string& text, const std::string& what) {
     for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
         ++n;
     return n;
+}
+
+// Whether `holds` came true within `deadline`, looking every 10 ms.
+bool eventually(const std::function<bool()>& holds, std::chrono::milliseconds deadline = 30s) {
+    for (auto end = std::chrono::steady_clock::now() + deadline; !holds();
+         std::this_thread::sleep_for(10ms))
+        if (std::chrono::steady_clock::now() > end)
+            return false;
+    return true;
+}
+
+std::string topics(const std::vector<Message>& ms) {
+    std::string all;
+    for (const Message& m : ms)
+        all += m.topic + "\n";
+    return all;
 }
 
 class APublisher : public ::testing::Test {
@@ -80,9 +99,8 @@ TEST_F(APublisher, SendsStatusDiscoveryAndTheOutboxInOrderAndMarksIt) {
     EXPECT_EQ(status.front().payload, "online");
     ASSERT_EQ(sub.on("homeassistant/sensor/dev1_distance/config").size(), 1u);
     // Marked in SQLite once the PUBACKs are in.
-    for (int i = 0; i < 100 && store_.unpublishedCount().value() > 0; ++i)
-        std::this_thread::sleep_for(20ms);
-    EXPECT_EQ(store_.unpublishedCount().value(), 0);
+    EXPECT_TRUE(eventually([&] { return store_.unpublishedCount().value() == 0; }))
+        << store_.unpublishedCount().value() << " unmarked";
     EXPECT_EQ(p->status().waiting, 0);
     EXPECT_TRUE(p->status().connected);
 
@@ -103,16 +121,14 @@ TEST_F(APublisher, SendsStatusDiscoveryAndTheOutboxInOrderAndMarksIt) {
 TEST_F(APublisher, SendsTheBacklogWhenTheBrokerComesBack) {
     broker_.stop();
     auto p = start(options());
-    std::this_thread::sleep_for(300ms);
+    // Waiting and not connected: the LCD's mark.
+    EXPECT_TRUE(eventually([&] { return p->status().waiting == 5 && p->status().unsent; }))
+        << "waiting " << p->status().waiting << ", unsent " << p->status().unsent;
     EXPECT_FALSE(p->status().connected);
-    EXPECT_EQ(p->status().waiting, 5);
-    EXPECT_TRUE(p->status().unsent) << "waiting and not connected: the LCD's mark";
     broker_.start();
     test::Subscriber sub(broker_.port());
     ASSERT_TRUE(sub.waitFor(readings(5), 10s));
-    for (int i = 0; i < 100 && p->status().waiting > 0; ++i)
-        std::this_thread::sleep_for(20ms);
-    EXPECT_EQ(p->status().waiting, 0);
+    EXPECT_TRUE(eventually([&] { return p->status().waiting == 0; })) << p->status().waiting;
     EXPECT_FALSE(p->status().unsent);
 }
 
@@ -130,15 +146,21 @@ TEST_P(ARefusedPublisher, IsLoggedOnceRetriedAndKeepsTheReadings) {
     GetParam().edit(o, broker_);
     log::configure(log::Sink::Stderr, "info");
     ::testing::internal::CaptureStderr();
+    const int before = count(broker_.log(), "New connection from 127.0.0.1"); // the subscriber's
     auto p = start(o);
-    std::this_thread::sleep_for(3500ms); // the first try and two retries, 1 s apart
+    // The first try and two retries, 1 s apart: the third starts only once the second's
+    // refusal was handled, so "logged once" has seen two.
+    const bool retried = eventually(
+        [&] { return count(broker_.log(), "New connection from 127.0.0.1") >= before + 3; });
     p->stop();
     const std::string err = ::testing::internal::GetCapturedStderr();
+    ASSERT_TRUE(retried) << "it retried\n" << broker_.log();
     EXPECT_EQ(count(err, GetParam().logged), 1) << err;
     EXPECT_THAT(err, HasSubstr("retrying with backoff"));
     EXPECT_EQ(store_.unpublishedCount().value(), 5);
-    EXPECT_TRUE(sub.on("rangefinder/dev1/reading").empty());
-    EXPECT_GE(count(broker_.log(), "New connection from 127.0.0.1"), 3) << "it retried";
+    // Nothing arrived on any topic, the refused device's own ("rangefinder/dev2/...") included.
+    EXPECT_TRUE(sub.on("rangefinder/" + o.device + "/reading").empty()) << topics(sub.messages());
+    EXPECT_TRUE(sub.messages().empty()) << topics(sub.messages());
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -188,11 +210,14 @@ TEST_F(APublisher, GivesUpOnABrokerThatNeverAnswersAndSaysSo) {
     o.mqtt.connectTimeout = 1s;
     ::testing::internal::CaptureStderr();
     auto p = start(o);
-    std::this_thread::sleep_for(1500ms);
+    // A second try comes only after the first gave up (1 s) and waited (1 s); the stop
+    // comes in the middle of that unanswered try.
+    const bool gaveUp = eventually([&] { return silent.connections() >= 2; });
     const auto before = std::chrono::steady_clock::now();
     p->stop();
     EXPECT_LT(std::chrono::steady_clock::now() - before, 1500ms);
     const std::string err = ::testing::internal::GetCapturedStderr();
+    ASSERT_TRUE(gaveUp) << err;
     EXPECT_THAT(err, HasSubstr("no answer (CONNACK) from the broker"));
     EXPECT_EQ(store_.unpublishedCount().value(), 5);
 }
