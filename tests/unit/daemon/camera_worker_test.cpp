@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // Tests of the capture thread: pairs measured and handed to the loop, a lost camera reported
 // once and its return, idle stop, the heartbeat, the bounded queue.
+#include <algorithm>
 #include <atomic>
+#include <mutex>
 #include <thread>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <poll.h>
+#include <unistd.h>
 
 #include "app/daemon/camera_worker.h"
 #include "app/ranging/area_cubic_model.h"
@@ -18,10 +21,12 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// A 30 fps camera looking at a red disc; it can be unplugged and plugged back.
+// A 30 fps camera looking at a red disc, its first frame `phase` late; it can be unplugged
+// and plugged back. It keeps the time of every frame it hands out.
 class FakeCamera final : public drivers::FrameSource {
 public:
-    explicit FakeCamera(std::string name) : name_(std::move(name)) {
+    explicit FakeCamera(std::string name, std::chrono::milliseconds phase = 0ms)
+        : name_(std::move(name)), phase_(phase) {
         image_ = test::paper();
         test::drawDisc(image_, {320, 240}, 65, test::kRuby);
     }
@@ -36,7 +41,7 @@ public:
         streaming_ = false;
     }
     tl::expected<drivers::Frame, drivers::FrameError> next(std::chrono::milliseconds) override {
-        std::this_thread::sleep_for(33ms);
+        std::this_thread::sleep_for(sequence_ == 0 ? 33ms + phase_ : 33ms);
         if (unplugged)
             return tl::unexpected(
                 drivers::FrameError{drivers::FrameErrorKind::Lost, name_ + ": No such device"});
@@ -46,8 +51,20 @@ public:
         f.sequence = sequence_++;
         if (f.sequence == 9)
             tenthAt = f.time;
+        {
+            std::lock_guard lock(timesMutex_);
+            times_.push_back(f.time);
+        }
         ++frames;
         return f;
+    }
+    // The longest interval between two of its frames so far (zero before the second).
+    core::Time largestInterval() const {
+        std::lock_guard lock(timesMutex_);
+        core::Time largest{0};
+        for (std::size_t i = 1; i < times_.size(); ++i)
+            largest = std::max(largest, times_[i] - times_[i - 1]);
+        return largest;
     }
     bool streaming() const override { return streaming_; }
     drivers::FrameStats stats() const override { return {}; }
@@ -60,9 +77,12 @@ public:
 
 private:
     std::string name_;
+    std::chrono::milliseconds phase_;
     cv::Mat image_;
     std::atomic<bool> streaming_{false};
     std::uint32_t sequence_ = 0;
+    mutable std::mutex timesMutex_;
+    std::vector<core::Time> times_;
 };
 
 class ACameraWorker : public ::testing::Test {
@@ -82,7 +102,9 @@ protected:
 
     void make(WorkerSettings settings = {}) {
         auto l = std::make_unique<FakeCamera>("left");
-        auto r = std::make_unique<FakeCamera>("right");
+        // 22 ms (0.65 period) behind: its frames are nearest the left's next ones, and a pairer
+        // whose tolerance were a whole period would take the left's previous.
+        auto r = std::make_unique<FakeCamera>("right", 22ms);
         left = l.get();
         right = r.get();
         worker.emplace(std::make_unique<drivers::StereoSource>(std::move(l), std::move(r)), model,
@@ -114,6 +136,13 @@ protected:
                 out.push_back(*s);
         return out;
     }
+    // What the pairer promises of a pair's skew: at most half the frame period it measured
+    // (an average of either side's intervals, so never beyond the largest), or half the
+    // nominal 30 fps period before it measured one. A loaded machine lengthens both.
+    core::Time skewBound() const {
+        const core::Time nominal = std::chrono::nanoseconds(1'000'000'000 / 30);
+        return std::max({nominal, left->largestInterval(), right->largestInterval()}) / 2;
+    }
     static auto atLeast(std::size_t n) {
         return [n](const std::vector<CameraEvent>& e) { return samples(e).size() >= n; };
     }
@@ -132,7 +161,7 @@ TEST_F(ACameraWorker, MeasuresEveryPairWithTheMeterAndHandsItToTheLoop) {
         ASSERT_TRUE(s.pair.distanceCm);
         EXPECT_DOUBLE_EQ(*s.pair.distanceCm, *expected.distanceCm);
         EXPECT_GE(s.skew, core::Time{0});
-        EXPECT_LT(s.skew, 17ms); // paired within half a period
+        EXPECT_LE(s.skew, skewBound()) << "paired within half a period";
         EXPECT_LE(s.time, core::monotonicNow());
         EXPECT_FALSE(s.frames); // kept only when recording
     }
@@ -201,22 +230,39 @@ TEST_F(ACameraWorker, BeatsItsHeartWhileIdle) {
     EXPECT_EQ(left->opens, 0); // nothing streams before start()
 }
 
+// Waits on events, not the clock, so it runs under qemu-user too (the arm64 build's tests,
+// RANGEFINDER_EMULATED), where the worker measures about a pair a second while the cameras
+// make 30 frames: the frames handed out, then the pairs posted, read off the eventfd the
+// loop would wait on (its counter adds up the posts; drain() still takes the events).
 TEST_F(ACameraWorker, KeepsOnlyTheNewestEventsForALoopThatStoppedReading) {
-#ifdef RANGEFINDER_EMULATED
-    // Under qemu-user the worker measures a pair far slower than the fake cameras make frames,
-    // so how many pairs exist at any moment is not known; the other tests wait for theirs.
-    GTEST_SKIP() << "timing-dependent: not run under an emulator";
-#endif
     WorkerSettings settings;
     settings.maxWaiting = 3;
     make(settings);
     worker->start();
-    // About 20 pairs with nobody draining (by the frames, not the clock: under qemu-user a
-    // frame takes far longer than its 33 ms).
-    for (int i = 0; i < 300 && (left->frames < 21 || right->frames < 21); ++i)
-        std::this_thread::sleep_for(50ms);
-    ASSERT_GE(left->frames, 21);
+    std::uint64_t posted = 0;
+    const auto countPosts = [&] {
+        std::uint64_t n = 0;
+        if (::read(worker->fd(), &n, sizeof n) == sizeof n)
+            posted += n;
+    };
+    const core::Time end = core::monotonicNow() + 120s;
+    // 16 frames a side: the pairer, four frames a side, then holds none before the 12th.
+    while ((left->frames < 16 || right->frames < 16) && core::monotonicNow() < end) {
+        std::this_thread::sleep_for(10ms);
+        countPosts();
+    }
+    ASSERT_GE(left->frames, 16);
+    countPosts();
+    // Four more posts: the last three are of pairs taken after that, so after the tenth frame.
+    const std::uint64_t mark = posted;
+    while (posted < mark + 4 && core::monotonicNow() < end) {
+        pollfd p{worker->fd(), POLLIN, 0};
+        if (poll(&p, 1, 100) > 0)
+            countPosts();
+    }
+    ASSERT_GE(posted, mark + 4);
     const auto got = samples(worker->drain());
+    EXPECT_GT(posted, settings.maxWaiting) << "some were dropped";
     ASSERT_EQ(got.size(), 3u);
     EXPECT_LT(got[0].time, got[2].time);
     EXPECT_GT(got[0].time, left->tenthAt.load()); // the newest, not the first three

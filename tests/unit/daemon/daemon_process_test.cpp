@@ -209,13 +209,13 @@ TEST(TheDaemon, KeepsMeasuringWithoutAUsableHistory) {
     std::string settings = replaySettings(dir);
     settings.replace(settings.find(dir.path().string() + "/history.db"),
                      (dir.path().string() + "/history.db").size(), "/proc/nope/history.db");
-    const auto cfg = dir.write("rf.toml", settings);
+    const auto cfg = dir.write("rf.toml", settings + kPatientPress);
     NotifySocket notify(dir / "notify.sock");
     Daemon d({"--config", cfg.string()}, {"NOTIFY_SOCKET=" + notify.path().string()}, dir.path());
     ASSERT_TRUE(notify.waitFor("STATUS=Ready", 30s)) << d.err();
-    std::this_thread::sleep_for(800ms);
+    std::this_thread::sleep_for(800ms); // the ring fills with ten pairs (30 fps)
     ASSERT_TRUE(drivers::sendPress((dir / "control.sock").string(), drivers::PressKind::Short, 5s));
-    EXPECT_TRUE(notify.waitFor("STATUS=Showing ok", 10s)) << notify.received();
+    EXPECT_TRUE(notify.waitFor("STATUS=Showing ok", 60s)) << notify.received() << d.err();
     EXPECT_THAT(d.err(), HasSubstr("NOT SAVED"));
     d.signal(SIGTERM);
     EXPECT_EQ(d.wait(20s), 0);

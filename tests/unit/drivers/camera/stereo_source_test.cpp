@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
 // StereoSource over scripted sources (and two replayed datasets): pairs, losses, timeouts.
+#include <algorithm>
 #include <deque>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "base/core/clock.h"
 #include "drivers/camera/replay_camera.h"
 #include "drivers/camera/stereo_source.h"
 #include "fake_v4l2.h"
@@ -227,6 +230,44 @@ TEST_F(AStereoSource, ClosesBothSourcesWhenStopped) {
     EXPECT_EQ(r.error().kind, FrameErrorKind::Failed);
 }
 
+// A camera whose frames are taken `late` after the source's (each stamped and handed out that
+// much later): two cameras out of phase. It keeps the times of the frames it handed out.
+class Later final : public FrameSource {
+public:
+    Later(std::unique_ptr<FrameSource> source, std::chrono::milliseconds late)
+        : source_(std::move(source)), late_(late) {}
+    std::string name() const override { return source_->name(); }
+    tl::expected<void, FrameError> open() override { return source_->open(); }
+    void close() override { source_->close(); }
+    tl::expected<Frame, FrameError> next(std::chrono::milliseconds timeout) override {
+        auto frame = source_->next(timeout);
+        if (frame) {
+            frame->time += late_;
+            if (const auto wait = frame->time - core::monotonicNow(); wait > 0ns)
+                std::this_thread::sleep_for(wait);
+            std::lock_guard lock(mutex_);
+            times_.push_back(frame->time);
+        }
+        return frame;
+    }
+    bool streaming() const override { return source_->streaming(); }
+    FrameStats stats() const override { return source_->stats(); }
+    // The longest interval between two frames it handed out (zero before the second).
+    std::chrono::nanoseconds largestInterval() const {
+        std::lock_guard lock(mutex_);
+        std::chrono::nanoseconds largest{0};
+        for (std::size_t i = 1; i < times_.size(); ++i)
+            largest = std::max(largest, times_[i] - times_[i - 1]);
+        return largest;
+    }
+
+private:
+    std::unique_ptr<FrameSource> source_;
+    std::chrono::milliseconds late_;
+    mutable std::mutex mutex_;
+    std::vector<std::chrono::nanoseconds> times_;
+};
+
 TEST(AStereoSourceOfTwoReplayedDatasets, PairsFramesWithinHalfAFramePeriod) {
     namespace fs = std::filesystem;
     const fs::path dir = testing::testFolder();
@@ -236,17 +277,33 @@ TEST(AStereoSourceOfTwoReplayedDatasets, PairsFramesWithinHalfAFramePeriod) {
     ReplaySettings l, r;
     l.dataset = r.dataset = dir;
     r.side = Side::Right;
-    l.fps = r.fps = 50;
-    StereoSource stereo(std::make_unique<ReplayCamera>(l), std::make_unique<ReplayCamera>(r));
+    l.fps = r.fps = 20;
+    StereoSettings settings;
+    settings.pairing.nominalFps = l.fps; // as the daemon sets it (app/devices)
+    // The right camera 35 ms (0.7 period) behind: its frame is nearest the left's next one,
+    // and a pairer whose tolerance were a whole period would take the left's previous.
+    auto left = std::make_unique<Later>(std::make_unique<ReplayCamera>(l), 0ms);
+    auto right = std::make_unique<Later>(std::make_unique<ReplayCamera>(r), 35ms);
+    const Later& lc = *left;
+    const Later& rc = *right;
+    StereoSource stereo(std::move(left), std::move(right), settings);
     ASSERT_TRUE(stereo.start());
+    std::vector<std::chrono::nanoseconds> skews;
     for (int i = 0; i < 5; ++i) {
         auto pair = stereo.next(1s);
         ASSERT_TRUE(pair) << pair.error().message;
-        EXPECT_LE(pair->skew < 0ns ? -pair->skew : pair->skew, 10ms);
+        skews.push_back(pair->skew < 0ns ? -pair->skew : pair->skew);
         EXPECT_EQ(pair->left.image.at<cv::Vec3b>(0, 0)[2], 255);
         EXPECT_EQ(pair->right.image.at<cv::Vec3b>(0, 0)[0], 255);
     }
+    // Half the period the pairer measured (an average of either side's intervals, so never
+    // beyond the largest), or half the nominal one before it measured one: 25 ms, unless a
+    // loaded machine made a replay skip frames.
+    const auto bound =
+        std::max({std::chrono::nanoseconds(50ms), lc.largestInterval(), rc.largestInterval()}) / 2;
     stereo.stop();
+    for (std::size_t i = 0; i < skews.size(); ++i)
+        EXPECT_LE(skews[i], bound) << "pair " << i;
     fs::remove_all(dir);
 }
 
