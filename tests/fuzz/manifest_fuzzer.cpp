@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     for (const auto& row : dataset->rows) {
         fuzz::check(!row.left.empty() && !row.right.empty(), "an empty path accepted");
-        fuzz::check(std::strlen(row.left.c_str()) == row.left.size(), "a NUL in a path");
+        fuzz::check(std::strlen(row.left.c_str()) == row.left.size(), "a NUL in the left path");
+        fuzz::check(std::strlen(row.right.c_str()) == row.right.size(), "a NUL in the right path");
         if (row.actualCm)
             fuzz::check(*row.actualCm >= drivers::kMinActualCm &&
                             *row.actualCm <= drivers::kMaxActualCm,

@@ -9,13 +9,15 @@ using namespace rangefinder;
 
 namespace {
 
-void decodeAs(drivers::MjpegDecoder& decoder, std::span<const std::uint8_t> jpeg, cv::Size size) {
+// Whether the decoder returned a frame; what it returns is `size`, BGR.
+bool decodeAs(drivers::MjpegDecoder& decoder, std::span<const std::uint8_t> jpeg, cv::Size size) {
     const auto frame = decoder.decode(jpeg, size.width, size.height);
     if (frame)
         fuzz::check(frame->size() == size && frame->type() == CV_8UC3,
                     "a decoded frame of another size or type");
     else
         fuzz::check(!frame.error().empty(), "a refusal without a message");
+    return frame.has_value();
 }
 
 } // namespace
@@ -24,11 +26,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // One decoder for every frame, as a camera keeps one.
     static drivers::MjpegDecoder decoder;
     const auto jpeg = fuzz::bytes(data, size);
+    const cv::Size vga{640, 480};
+    const auto header = decoder.size(jpeg);
     // The camera negotiated 640x480: a frame the header says is another size is refused.
-    decodeAs(decoder, jpeg, {640, 480});
+    const bool taken = decodeAs(decoder, jpeg, vga);
+    if (header && *header != vga)
+        fuzz::check(!taken, "a frame whose header says " + std::to_string(header->width) + "x" +
+                                std::to_string(header->height) + " taken as 640x480");
     // And at the header's own size, when that is no larger than a VGA frame.
-    if (const auto header = decoder.size(jpeg);
-        header && header->width > 0 && header->height > 0 && header->area() <= 640 * 480)
+    if (header && header->width > 0 && header->height > 0 && header->area() <= vga.area())
         decodeAs(decoder, jpeg, *header);
     return 0;
 }

@@ -27,13 +27,27 @@ vision::Blob disc(double area, double cx) {
     return b;
 }
 
+// A distance is a finite number of centimetres in front of the rig.
+void checkDistance(std::optional<double> cm, const std::string& what) {
+    if (cm)
+        fuzz::check(std::isfinite(*cm) && *cm > 0, what + ": " + std::to_string(*cm) + " cm");
+}
+
+// The model measures the disc: every distance it gives (the reading's, each camera's, each
+// method's) is one, and when a method answered the reading has a distance.
 void measureWith(const config::Profile& profile) {
     auto model = ranging::makeCalibratedModel(profile.area, profile.stereo);
     if (!model)
         return;
     const auto estimate = (*model)->estimate(disc(13466, 340), disc(13100, 300));
-    if (estimate.distanceCm)
-        fuzz::check(!std::isnan(*estimate.distanceCm), "a NaN distance");
+    checkDistance(estimate.distanceCm, "the distance");
+    checkDistance(estimate.leftCm, "the left camera's distance");
+    checkDistance(estimate.rightCm, "the right camera's distance");
+    for (const ranging::MethodEstimate& m : estimate.methods)
+        checkDistance(m.distanceCm, m.method + "'s distance");
+    fuzz::check(estimate.methods.empty() || estimate.distanceCm,
+                "no distance, though " + std::to_string(estimate.methods.size()) +
+                    " method(s) answered");
 }
 
 } // namespace
