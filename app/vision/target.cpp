@@ -68,12 +68,11 @@ Choice chooseTarget(std::span<const ComponentStats> components, const ComponentI
     for (int i = 0; i < int(components.size()); ++i)
         if (components[i].area >= settings.minAreaPx)
             candidates.push_back(i);
-    std::sort(candidates.begin(), candidates.end(),
-              [&](int a, int b) {
-                  return components[a].area != components[b].area
-                             ? components[a].area > components[b].area
-                             : a < b; // equal areas in label order (docs/method.md 1.4)
-              });
+    std::sort(candidates.begin(), candidates.end(), [&](int a, int b) {
+        return components[a].area != components[b].area
+                   ? components[a].area > components[b].area
+                   : a < b; // equal areas in label order (docs/method.md 1.4)
+    });
 
     Choice choice;
     Detection& detection = choice.detection;

@@ -80,8 +80,9 @@ void addEdge(Blob& blob, const cv::Mat& bgr, cv::Rect region, const ComponentIma
 // The whole pipeline for one camera, fused: one pass over the camera's own pixels (YUYV or
 // BGR) through a RedTable, the erosion on bit rows, run-length labelling, then chooseTarget.
 // It gives exactly what the method's OpenCV reference gives (tests/unit/support/
-// reference_detector.h, written from docs/method.md: the property test holds it to that), keeps its buffers between frames and allocates nothing
-// per frame but the found blob's outline and edge.
+// reference_detector.h, written from docs/method.md; the property test holds it to that),
+// keeps its buffers between frames and allocates nothing per frame but the found blob's
+// outline and edge.
 class TargetDetector {
 public:
     explicit TargetDetector(VisionSettings settings = {});

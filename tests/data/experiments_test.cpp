@@ -145,7 +145,8 @@ TEST(TheIdenticalCameraSets, NeverTripTheConsistencyRule) {
         for (const cli::Row& r : measure(name).rows) {
             SCOPED_TRACE(std::string(name) + " at " + std::to_string(r.actualCm.value_or(0)));
             EXPECT_NE(r.pair.status, ranging::Status::Inconsistent)
-                << *r.pair.leftCm << " / " << *r.pair.rightCm << " cm";
+                << r.pair.leftCm.value_or(-1) << " / " << r.pair.rightCm.value_or(-1)
+                << " cm (-1: no reading)";
             measured += r.pair.leftCm && r.pair.rightCm ? 1 : 0;
         }
         EXPECT_GT(measured, 0u) << name;

@@ -82,6 +82,9 @@ TEST(TheStereoRenderer, WritesOtherNoiseForAnotherSeed) {
     TempDir dir;
     ASSERT_EQ(render(with(kScene, {"--seed", "42", "--left", dir / "a.png"})), 0);
     ASSERT_EQ(render(with(kScene, {"--seed", "43", "--left", dir / "b.png"})), 0);
+    // Both written, or "other pixels" would hold of a missing second file.
+    ASSERT_FALSE(cv::imread((dir / "a.png").string()).empty());
+    ASSERT_FALSE(cv::imread((dir / "b.png").string()).empty());
     EXPECT_FALSE(samePixels(dir / "a.png", dir / "b.png"));
 }
 
