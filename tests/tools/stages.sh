@@ -108,7 +108,9 @@ stages_table() {
     tests=$(stages_test_times)
     if [ -n "$tests" ]; then
         echo "run_all: the ten slowest tests (ctest's timing)"
-        sort -k2,2nr <<<"$tests" | head -n 10 | awk '{ printf "  %-46s %8.1f s  %s\n", $1, $2, $3 }'
+        # awk takes the first ten: `head` would close the pipe on sort, whose SIGPIPE fails the
+        # pipeline under pipefail.
+        sort -k2,2nr <<<"$tests" | awk 'NR <= 10 { printf "  %-46s %8.1f s  %s\n", $1, $2, $3 }'
     fi
     {
         for row in "${STAGES_ROWS[@]}"; do
