@@ -74,13 +74,20 @@ constexpr Gate kExp3{0.17, 0.44};
 // README 0.24 % (0.38 %); 0.24 (0.38), 0.28 (0.46), 0.33 (0.47): 1.54x and 1.37x the README's.
 constexpr Gate kExp5{0.37, 0.52};
 
-void expectAreaAccuracy(const std::string& dataset, const std::filesystem::path& profilePath,
-                        std::size_t pairs, Gate gate) {
-    const Errors e = errorsOf(dataset, profilePath, ranging::Methods::Area);
+// Every pair of `dataset` measured (between fromCm and toCm) and within `gate`.
+void expectAccuracy(const std::string& dataset, const std::filesystem::path& profilePath,
+                    ranging::Methods methods, std::size_t pairs, Gate gate, double fromCm = 0,
+                    double toCm = 1e9) {
+    const Errors e = errorsOf(dataset, profilePath, methods, fromCm, toCm);
     EXPECT_EQ(e.measured, e.pairs);
     EXPECT_EQ(e.pairs, pairs);
     EXPECT_LE(e.tableMaxPct, gate.tableMaxPct);
     EXPECT_LE(e.pairMaxPct, gate.pairMaxPct);
+}
+
+void expectAreaAccuracy(const std::string& dataset, const std::filesystem::path& profilePath,
+                        std::size_t pairs, Gate gate) {
+    expectAccuracy(dataset, profilePath, ranging::Methods::Area, pairs, gate);
 }
 
 TEST(Exp2AfterCalibrate, IsWithinItsPublishedAccuracyOverTwentyFiveToFiftyCentimetres) {
@@ -140,11 +147,7 @@ constexpr Gate kStereoMixed{0.16, 0.53};
 
 void expectStereoAccuracy(const std::string& dataset, const std::filesystem::path& profilePath,
                           std::size_t pairs, Gate gate) {
-    const Errors all = errorsOf(dataset, profilePath, ranging::Methods::Stereo, 15, 200);
-    EXPECT_EQ(all.measured, all.pairs);
-    EXPECT_EQ(all.pairs, pairs);
-    EXPECT_LE(all.tableMaxPct, gate.tableMaxPct);
-    EXPECT_LE(all.pairMaxPct, gate.pairMaxPct);
+    expectAccuracy(dataset, profilePath, ranging::Methods::Stereo, pairs, gate, 15, 200);
 }
 
 TEST(StereoOnIdenticalCameras, IsWithinItsPublishedAccuracyTo200Centimetres) {
